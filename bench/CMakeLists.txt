@@ -1,0 +1,8 @@
+# Google Benchmark micro-benchmarks. Performance targets are checked here, never in unit tests.
+function(fitgrasp_add_benchmark name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE fitgrasp_warnings fitgrasp_testing ${ARGN} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE FITGRASP_SOURCE_ROOT="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+fitgrasp_add_benchmark(isf_benchmark fitgrasp_fitting)

@@ -1,0 +1,5 @@
+# fitgrasp core: the planner as a plain C++ library (no gRPC, no protobuf, no sockets).
+add_subdirectory(common)
+add_subdirectory(geometry)
+add_subdirectory(gripper)
+add_subdirectory(fitting)

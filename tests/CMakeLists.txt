@@ -1,0 +1,2 @@
+add_subdirectory(testing)
+add_subdirectory(core)

@@ -1,0 +1,3 @@
+add_subdirectory(geometry)
+add_subdirectory(gripper)
+add_subdirectory(fitting)

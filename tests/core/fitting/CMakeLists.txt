@@ -1,0 +1,1 @@
+fitgrasp_add_test(isf_test DEPS fitgrasp_fitting)

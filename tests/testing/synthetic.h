@@ -1,0 +1,46 @@
+#pragma once
+
+// Synthetic scenes and grippers for tests: analytic shapes with known optima.
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/geometry/point_cloud.h"
+#include "core/geometry/triangle_mesh.h"
+#include "core/gripper/gripper_model.h"
+
+namespace fitgrasp::testing {
+
+/// Path of a file in the source tree (tests get FITGRASP_SOURCE_ROOT from CMake).
+std::string SourcePath(const std::string& relative);
+
+/// The shipped default gripper (grippers/default/gripper.yaml); aborts if it does not load.
+const GripperModel& DefaultGripper();
+
+/// A closed cylinder mesh of `radius` and `length` with its axis along x, centred at the origin.
+TriangleMesh CylinderAlongX(double radius, double length, int segments = 96);
+
+/// Surface samples (with outward normals) of `mesh` at `spacing`, mapped by X_CM.
+PointCloud SampleMesh(const TriangleMesh& mesh, double spacing,
+                      const Eigen::Isometry3d& X_CM = Eigen::Isometry3d::Identity(),
+                      uint64_t seed = 3);
+
+/// Two parallel square plates at y = ±separation/2 (faces toward each other are the object's
+/// outside: a slot between two walls is NOT this; this is a slab of thickness `separation`),
+/// side `size`, sampled at `spacing`: the outward faces of a slab, normals ±y.
+PointCloud SlabFaces(double separation, double size, double spacing);
+
+/// A gripper whose contact surfaces are flat square pads of side `pad` facing each other at
+/// y = ±width/2 (reference width = initial width = `width`), range [min_width, max_width].
+GripperModel FlatPadGripper(double min_width, double max_width, double width, double pad = 0.02);
+
+/// Adds N(0, sigma) noise along each axis and drops a `drop_fraction` of the points at random.
+PointCloud Perturb(const PointCloud& cloud, double sigma, double drop_fraction, uint64_t seed);
+
+/// Rigid transform from a translation and a rotation vector (axis·angle, rad).
+Eigen::Isometry3d Pose(const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation_vector);
+
+}  // namespace fitgrasp::testing

@@ -1,0 +1,102 @@
+// Generates the meshes of the shipped default gripper (grippers/default/): two fingertips with
+// concave cylindrical grooves for 1-3 cm parts, modelled on the paper's SMC LEHF20-class
+// electric parallel gripper. The YAML beside the meshes is written by hand; this tool only makes
+// the finger bodies and their contact faces, in the gripper frame G at the reference width.
+//
+//   make_default_gripper OUT_DIR
+//
+// Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
+// kGrooveRadius about the x axis through the grasp centre, cut kGrooveDepth deep into the inner
+// face, so a 2·kGrooveRadius cylinder centred at the origin touches the whole groove of both
+// fingers at the reference width (the distance between the two groove bottoms).
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/geometry/mesh_io.h"
+#include "core/geometry/mesh_primitives.h"
+
+namespace {
+
+constexpr double kReferenceWidth = 0.020;  // Groove bottom to groove bottom.
+constexpr double kGrooveRadius = 0.010;
+constexpr double kGrooveDepth = 0.003;
+constexpr double kBackThickness = 0.006;  // Behind the groove bottom.
+constexpr double kPadHalfWidth = 0.010;   // Along x.
+constexpr double kTipZ = 0.010;           // Fingertip end, beyond the groove's upper lip.
+constexpr double kRootZ = -0.045;         // Where the finger meets the palm.
+constexpr int kArcSegments = 24;
+
+struct FingerGeometry {
+  std::vector<Eigen::Vector2d> outline;  // (y, z), counter-clockwise.
+  std::vector<Eigen::Vector2d> groove;   // (y, z) polyline along the outline's direction.
+};
+
+// Finger on the +y side.
+FingerGeometry PositiveFinger() {
+  const double bottom = 0.5 * kReferenceWidth;   // Groove bottom, |y|.
+  const double inner = bottom - kGrooveDepth;    // Inner face, |y|.
+  const double back = bottom + kBackThickness;   // Back face, |y|.
+  const double centre = bottom - kGrooveRadius;  // Groove axis, y.
+  const double half_angle = std::acos((inner - centre) / kGrooveRadius);
+  FingerGeometry g;
+  g.outline = {{inner, kRootZ}, {back, kRootZ}, {back, kTipZ}, {inner, kTipZ}};
+  for (int i = 0; i <= kArcSegments; ++i) {
+    const double a = half_angle - 2.0 * half_angle * i / kArcSegments;
+    const Eigen::Vector2d p(centre + kGrooveRadius * std::cos(a), kGrooveRadius * std::sin(a));
+    g.groove.push_back(p);
+    g.outline.push_back(p);
+  }
+  return g;
+}
+
+// Mirror y -> -y; reversing the order keeps the outline counter-clockwise.
+FingerGeometry Mirror(const FingerGeometry& g) {
+  FingerGeometry m;
+  for (auto it = g.outline.rbegin(); it != g.outline.rend(); ++it)
+    m.outline.emplace_back(-it->x(), it->y());
+  for (auto it = g.groove.rbegin(); it != g.groove.rend(); ++it)
+    m.groove.emplace_back(-it->x(), it->y());
+  return m;
+}
+
+int Write(const std::filesystem::path& dir, const std::string& side, const FingerGeometry& g) {
+  // (u, v, w) = (y, z, x): y × z = x.
+  const Eigen::Vector3d u = Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d v = Eigen::Vector3d::UnitZ();
+  auto body = fitgrasp::ExtrudePolygon(g.outline, -kPadHalfWidth, kPadHalfWidth, u, v);
+  if (!body.ok()) {
+    std::fprintf(stderr, "finger %s: %s\n", side.c_str(),
+                 std::string(body.status().message()).c_str());
+    return 1;
+  }
+  const fitgrasp::TriangleMesh contact =
+      fitgrasp::ExtrudePolyline(g.groove, -kPadHalfWidth, kPadHalfWidth, u, v);
+  for (const auto& [name, mesh] : {std::pair{"body", *body}, std::pair{"contact", contact}}) {
+    const std::string path = (dir / ("finger_" + side + "_" + name + ".stl")).string();
+    const absl::Status status = fitgrasp::SaveMeshStl(path, mesh);
+    if (!status.ok()) {
+      std::fprintf(stderr, "%s\n", std::string(status.message()).c_str());
+      return 1;
+    }
+    std::printf("wrote %s (%d triangles)\n", path.c_str(), mesh.num_triangles());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s OUT_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::filesystem::path dir(argv[1]);
+  std::filesystem::create_directories(dir);
+  const FingerGeometry positive = PositiveFinger();
+  return Write(dir, "negative", Mirror(positive)) | Write(dir, "positive", positive);
+}
