@@ -9,22 +9,42 @@
 namespace fitgrasp {
 namespace {
 
-// Column-wise cross products of two 3xN matrices.
-Eigen::Matrix3Xd CrossColumns(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
-  Eigen::Matrix3Xd c(3, a.cols());
-  c.row(0) = a.row(1).cwiseProduct(b.row(2)) - a.row(2).cwiseProduct(b.row(1));
-  c.row(1) = a.row(2).cwiseProduct(b.row(0)) - a.row(0).cwiseProduct(b.row(2));
-  c.row(2) = a.row(0).cwiseProduct(b.row(1)) - a.row(1).cwiseProduct(b.row(0));
-  return c;
-}
-
+// E for finger samples (p, n_f) against fixed pairs (q, n_q); one fused pass.
 double Error(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& n_f, const Eigen::Matrix3Xd& q,
              const Eigen::Matrix3Xd& n_q, double alpha, double* point_to_plane) {
-  const Eigen::RowVectorXd plane = (p - q).cwiseProduct(n_q).colwise().sum();
-  const Eigen::RowVectorXd facing = (n_f.cwiseProduct(n_q).colwise().sum().array() + 1.0).matrix();
-  const double e_plane = plane.squaredNorm();
+  double e_plane = 0.0;
+  double e_normal = 0.0;
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    const double h = (p.col(i) - q.col(i)).dot(n_q.col(i));
+    const double f = 1.0 + n_f.col(i).dot(n_q.col(i));
+    e_plane += h * h;
+    e_normal += f * f;
+  }
   if (point_to_plane != nullptr) *point_to_plane = e_plane;
-  return e_plane + alpha * alpha * facing.squaredNorm();
+  return e_plane + alpha * alpha * e_normal;
+}
+
+// Normal equations of the linearised palm problem about `centroid`: rows
+// [(p−c)×n_q, n_q | (q−p)·n_q] (point-to-plane) and [α n̂×n_q, 0 | −α(1 + n̂·n_q)] (normals).
+void PalmNormalEquations(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& n_f,
+                         const Eigen::Matrix3Xd& q, const Eigen::Matrix3Xd& n_q, double alpha,
+                         const Eigen::Vector3d& centroid, Eigen::Matrix<double, 6, 6>* H,
+                         Eigen::Matrix<double, 6, 1>* g) {
+  H->setZero();
+  g->setZero();
+  Eigen::Matrix<double, 6, 1> a;
+  for (Eigen::Index i = 0; i < p.cols(); ++i) {
+    const Eigen::Vector3d nq = n_q.col(i);
+    a.head<3>() = (p.col(i) - centroid).cross(nq);
+    a.tail<3>() = nq;
+    const double b = (q.col(i) - p.col(i)).dot(nq);
+    H->noalias() += a * a.transpose();
+    g->noalias() += a * b;
+    const Eigen::Vector3d an = alpha * n_f.col(i).cross(nq);
+    const double bn = -alpha * (1.0 + n_f.col(i).dot(nq));
+    H->topLeftCorner<3, 3>().noalias() += an * an.transpose();
+    g->head<3>().noalias() += an * bn;
+  }
 }
 
 }  // namespace
@@ -36,91 +56,82 @@ double FittingError(const Correspondences& c, double alpha, double* point_to_pla
 IpfoResult SolveIpfo(const Correspondences& c, const Eigen::Vector3d& jaw_axis_C, double width,
                      double min_width, double max_width, const IpfoOptions& options) {
   IpfoResult result;
-  const int n = c.size();
+  const Eigen::Index n = c.size();
   if (n == 0) return result;
   const double alpha = options.alpha;
   Eigen::Matrix3Xd p = c.p;  // Finger samples, moved as we go.
   Eigen::Matrix3Xd n_f = c.n_f;
+  Eigen::Matrix3Xd p_try(3, n), n_try(3, n);
   Eigen::Vector3d jaw = jaw_axis_C;
   double d = width;
-  // Rows of the linearised palm problem: point-to-plane [(p−c)×n_q, n_q] and normal
-  // opposition [α n̂×n_q, 0] (only rotation), stacked as A (n×6) and B (n×3).
-  Eigen::Matrix<double, Eigen::Dynamic, 6> A(n, 6);
-  Eigen::Matrix<double, Eigen::Dynamic, 3> B(n, 3);
-  double current_error = Error(p, n_f, c.q, c.n_q, alpha, nullptr);
+  double current_error = Error(p, n_f, c.q, c.n_q, alpha, &result.point_to_plane_error);
+  result.error = current_error;
   double lm = options.levenberg_marquardt ? options.initial_lm_lambda : 0.0;
-  double previous_error = std::numeric_limits<double>::infinity();
+  Eigen::Matrix<double, 6, 6> H;
+  Eigen::Matrix<double, 6, 1> g;
   for (int round = 0; round < std::max(1, options.max_rounds); ++round) {
-    // Palm step: x = (r, t), rotation about the pairs' centroid.
+    const double previous_error = current_error;
+    // Palm step: x = (r, t), rotation about the pairs' centroid (conditioning).
     const Eigen::Vector3d centroid = p.rowwise().mean();
-    A.leftCols<3>() = CrossColumns(p.colwise() - centroid, c.n_q).transpose();
-    A.rightCols<3>() = c.n_q.transpose();
-    const Eigen::VectorXd b = (c.q - p).cwiseProduct(c.n_q).colwise().sum().transpose();
-    B = alpha * CrossColumns(n_f, c.n_q).transpose();
-    const Eigen::VectorXd bn =
-        -alpha * (n_f.cwiseProduct(c.n_q).colwise().sum().array() + 1.0).matrix().transpose();
-    Eigen::Matrix<double, 6, 6> H = A.transpose() * A;
-    H.topLeftCorner<3, 3>() += B.transpose() * B;
-    Eigen::Matrix<double, 6, 1> g = A.transpose() * b;
-    g.head<3>() += B.transpose() * bn;
+    PalmNormalEquations(p, n_f, c.q, c.n_q, alpha, centroid, &H, &g);
     H.diagonal().array() += options.damping * (H.trace() / 6.0) + 1e-18;
     // Levenberg–Marquardt: the normal term (1 + n̂·n_q)² is non-negative and quadratic in the
     // angle, so its Gauss–Newton model can overshoot; a step that raises E is retried with
-    // more (Marquardt-scaled) damping, which makes every accepted palm step a descent step.
-    Eigen::Matrix3Xd p_try, n_try;
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
-    double trial_error = current_error;
-    bool accepted = false;
+    // more damping, so every accepted palm step descends.
     for (int attempt = 0; attempt < 8; ++attempt) {
+      // Isotropic per block (rotation, translation) so the damping is frame-invariant.
       Eigen::Matrix<double, 6, 6> H_lm = H;
-      H_lm.diagonal() += lm * H.diagonal();
+      H_lm.diagonal().head<3>().array() += lm * H.topLeftCorner<3, 3>().trace() / 3.0;
+      H_lm.diagonal().tail<3>().array() += lm * H.bottomRightCorner<3, 3>().trace() / 3.0;
       const Eigen::Matrix<double, 6, 1> x = H_lm.ldlt().solve(g);
       const Eigen::Vector3d r = x.head<3>();
       const double angle = r.norm();
-      R = angle > 0.0 ? Eigen::AngleAxisd(angle, r / angle).toRotationMatrix()
-                      : Eigen::Matrix3d::Identity();
-      step.linear() = R;
-      step.translation() = centroid + x.tail<3>() - R * centroid;
-      p_try = (R * p).colwise() + step.translation();
-      n_try = R * n_f;
-      trial_error = Error(p_try, n_try, c.q, c.n_q, alpha, nullptr);
+      const Eigen::Matrix3d R = angle > 0.0 ? Eigen::AngleAxisd(angle, r / angle).toRotationMatrix()
+                                            : Eigen::Matrix3d::Identity();
+      const Eigen::Vector3d t = centroid + x.tail<3>() - R * centroid;
+      p_try.noalias() = R * p;
+      p_try.colwise() += t;
+      n_try.noalias() = R * n_f;
+      const double trial_error = Error(p_try, n_try, c.q, c.n_q, alpha, nullptr);
       if (!options.levenberg_marquardt || trial_error <= current_error) {
-        accepted = true;
+        p.swap(p_try);
+        n_f.swap(n_try);
+        jaw = R * jaw;
+        Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+        step.linear() = R;
+        step.translation() = t;
+        result.delta_X = step * result.delta_X;
+        current_error = trial_error;
         lm = std::max(options.initial_lm_lambda, 0.1 * lm);
         break;
       }
       lm = std::max(10.0 * lm, 1e-3);
     }
-    if (accepted) {
-      p = std::move(p_try);
-      n_f = std::move(n_try);
-      jaw = R * jaw;
-      result.delta_X = step * result.delta_X;
-      current_error = trial_error;
-    }
 
     // Finger step: closed-form δd along each finger's side of the (rotated) jaw axis:
     // H_i = (p̂_i − q_i)·n_q,i, K_i = −(s_i/2)(R v0)·n_q,i, δd = ΣKH / ΣK², clamped.
     if (options.optimize_width) {
-      const Eigen::RowVectorXd h = (p - c.q).cwiseProduct(c.n_q).colwise().sum();
-      const Eigen::RowVectorXd k =
-          (-0.5 * c.side.transpose().array() * (jaw.transpose() * c.n_q).array()).matrix();
-      const double kk = k.squaredNorm();
+      double kh = 0.0;
+      double kk = 0.0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double h = (p.col(i) - c.q.col(i)).dot(c.n_q.col(i));
+        const double k = -0.5 * c.side[i] * jaw.dot(c.n_q.col(i));
+        kh += k * h;
+        kk += k * k;
+      }
       if (kk >= 1e-12) {
-        const double dd = std::clamp(k.dot(h) / kk, min_width - d, max_width - d);
-        p.noalias() += jaw * ((0.5 * dd) * c.side.transpose());
+        const double dd = std::clamp(kh / kk, min_width - d, max_width - d);
+        for (Eigen::Index i = 0; i < n; ++i) p.col(i) += (0.5 * c.side[i] * dd) * jaw;
         d += dd;
       }
     }
-    result.error = Error(p, n_f, c.q, c.n_q, alpha, &result.point_to_plane_error);
-    current_error = result.error;
+    current_error = Error(p, n_f, c.q, c.n_q, alpha, &result.point_to_plane_error);
+    result.error = current_error;
     result.rounds = round + 1;
-    if (std::abs(previous_error - result.error) <= options.relative_tolerance * result.error ||
-        result.error < 1e-20) {
+    if (std::abs(previous_error - current_error) <= options.relative_tolerance * current_error ||
+        current_error < 1e-20) {
       break;
     }
-    previous_error = result.error;
   }
   result.delta_width = d - width;
   return result;

@@ -18,10 +18,11 @@ struct IpfoOptions {
   /// Levenberg damping of the 6×6 palm step, relative to trace/6 of its normal matrix; keeps
   /// directions a flat or cylindrical patch leaves unconstrained from drifting.
   double damping = 1e-6;
-  /// Accept a palm step only if it does not raise E, else retry with 10× Marquardt damping
-  /// (up to 8 tries). Off = plain Gauss–Newton palm steps.
+  /// Accept a palm step only if it does not raise E, else retry with 10× more damping (each
+  /// 3×3 block damped by its trace/3, so frame-invariant; up to 8 tries). Off = plain
+  /// Gauss–Newton palm steps.
   bool levenberg_marquardt = true;
-  /// Starting Marquardt factor (multiplies diag of the normal matrix).
+  /// Starting damping factor of those retries (0 = undamped Gauss–Newton first).
   double initial_lm_lambda = 0.0;
   /// When false the width stays fixed (finger step skipped): a rigid-gripper fit.
   bool optimize_width = true;

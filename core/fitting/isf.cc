@@ -94,6 +94,10 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
   Eigen::Matrix3Xd p_C, n_C, p0_C;
   bool hit_limit = false;
 
+  // At level 0 the match after each update is computed at once: it feeds the next iteration or,
+  // when the level stops, scores the final pose, so the final pose costs no extra matching.
+  Correspondences pairs;
+  bool have_pairs = false;
   for (int l = levels - 1; l >= 0; --l) {
     const SceneLevel& scene_level = scene.level(l);
     const Eigen::VectorXd& side = gripper.contact_samples(l).side;
@@ -101,6 +105,7 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
     const double epsilon = std::ldexp(options.tolerance, l);              // ε_l = 2^l ε0
     PoseSamples(gripper, l, X_CG, width, &p_C, &n_C);
     p0_C = p_C;
+    have_pairs = false;
     const double rms_scale =
         1.0 / std::sqrt(static_cast<double>(std::max<Eigen::Index>(1, p_C.cols())));
     double e_s = std::numeric_limits<double>::infinity();
@@ -109,8 +114,9 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
     while ((eta < 1.0 - epsilon || eta > 1.0 + epsilon) && it < max_iterations) {
       ++it;
       const double e_sp = e_s;
-      const Correspondences pairs =
-          MatchCorrespondences(p_C, n_C, side, scene_level, options.correspondence);
+      if (!have_pairs)
+        pairs = MatchCorrespondences(p_C, n_C, side, scene_level, options.correspondence);
+      have_pairs = false;
       if (pairs.status != MatchStatus::kOk) {
         result.iterations_per_level[static_cast<size_t>(l)] = it;
         result.total_iterations += it;
@@ -132,6 +138,10 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
       e_s = (p_C - p0_C).norm();
       const double moved = (p_C - previous).norm() * rms_scale;
       eta = std::isinf(e_sp) ? 0.0 : (e_sp > 0.0 ? e_s / e_sp : 1.0);
+      if (l == 0) {
+        pairs = MatchCorrespondences(p_C, n_C, side, scene_level, options.correspondence);
+        have_pairs = true;
+      }
       if (moved < options.min_step) break;
     }
     result.iterations_per_level[static_cast<size_t>(l)] = it;
@@ -139,10 +149,13 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
     if (it >= max_iterations && (eta < 1.0 - epsilon || eta > 1.0 + epsilon)) hit_limit = true;
   }
 
-  // Score the final pose on fresh level-0 correspondences.
-  PoseSamples(gripper, 0, X_CG, width, &p_C, &n_C);
-  const Correspondences final_pairs = MatchCorrespondences(
-      p_C, n_C, gripper.contact_samples(0).side, scene.level(0), options.correspondence);
+  // Score the final pose on level-0 correspondences matched at that pose.
+  if (!have_pairs) {
+    PoseSamples(gripper, 0, X_CG, width, &p_C, &n_C);
+    pairs = MatchCorrespondences(p_C, n_C, gripper.contact_samples(0).side, scene.level(0),
+                                 options.correspondence);
+  }
+  const Correspondences& final_pairs = pairs;
   result.X_CG = X_CG;
   result.width = width;
   const double span = gripper.max_width() - gripper.min_width();

@@ -1,1 +1,3 @@
 fitgrasp_add_test(isf_test DEPS fitgrasp_fitting)
+fitgrasp_add_test(ipfo_test DEPS fitgrasp_fitting)
+fitgrasp_add_test(correspondence_matcher_test DEPS fitgrasp_fitting)
