@@ -42,7 +42,13 @@ absl::StatusOr<PointCloud> LoadPointCloud(const std::string& path,
   if (ext == ".pcd") {
     pcl::PCDReader reader;
     int pcd_version = 0;
-    rc = reader.read(path, blob, origin, orientation, pcd_version);
+    // PCL 1.13's read() crashes on a header without FIELDS (any text file) and parses the header
+    // itself as ASCII data when there is no DATA line (data offset 0): check the header first.
+    int data_type = -1;
+    unsigned int data_offset = 0;
+    rc = reader.readHeader(path, blob, origin, orientation, pcd_version, data_type, data_offset);
+    if (rc >= 0 && (data_offset == 0 || blob.fields.empty())) rc = -1;
+    if (rc >= 0) rc = reader.read(path, blob, origin, orientation, pcd_version);
   } else if (ext == ".ply") {
     pcl::PLYReader reader;
     int ply_version = 0;
