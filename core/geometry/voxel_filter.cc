@@ -15,8 +15,14 @@ std::vector<int> VoxelThinIndices(const Eigen::Matrix3Xd& points, double voxel) 
   if (!(voxel > 0.0) || n == 0) return all;
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
   cloud->resize(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i)
-    (*cloud)[static_cast<size_t>(i)].getVector3fMap() = points.col(i).cast<float>();
+  for (int i = 0; i < n; ++i) {
+    pcl::PointXYZ& p = (*cloud)[static_cast<size_t>(i)];
+    p.getVector3fMap() = points.col(i).cast<float>();
+    // UniformSampling compares 4-D distances to a voxel centre whose w is 0: with PCL's default
+    // w = 1 every squared distance becomes 1 + d^2 in float, which rounds d^2 to 1.2e-7 m^2 and
+    // keeps an arbitrary point among those within about 0.3 mm of the nearest.
+    p.data[3] = 0.0f;
+  }
   pcl::UniformSampling<pcl::PointXYZ> sampler(/*extract_removed_indices=*/true);
   sampler.setInputCloud(cloud);
   sampler.setRadiusSearch(voxel);
