@@ -62,20 +62,22 @@ TriangleMesh ScaleMesh(const TriangleMesh& mesh, double scale) {
 TriangleMesh WeldVertices(const TriangleMesh& mesh, double tolerance) {
   // Hash on a grid of cell `tolerance`; vertices in the same cell are merged (a conservative,
   // order-stable weld: two vertices within tolerance across a cell boundary stay separate).
+  // 64-bit cell keys: LoadMesh welds at 1e-9 of the extent, so a part a few extents away from
+  // its origin has coordinate / tolerance beyond the int range.
+  using Key = Eigen::Matrix<int64_t, 3, 1>;
   struct KeyHash {
-    size_t operator()(const Eigen::Vector3i& k) const {
-      return (static_cast<size_t>(static_cast<uint32_t>(k[0])) * 73856093u) ^
-             (static_cast<size_t>(static_cast<uint32_t>(k[1])) * 19349663u) ^
-             (static_cast<size_t>(static_cast<uint32_t>(k[2])) * 83492791u);
+    size_t operator()(const Key& k) const {
+      return (static_cast<size_t>(k[0]) * 73856093u) ^ (static_cast<size_t>(k[1]) * 19349663u) ^
+             (static_cast<size_t>(k[2]) * 83492791u);
     }
   };
-  std::unordered_map<Eigen::Vector3i, int, KeyHash> cell_to_vertex;
+  std::unordered_map<Key, int, KeyHash> cell_to_vertex;
   std::vector<int> remap(mesh.num_vertices());
   Eigen::Matrix3Xd vertices(3, mesh.num_vertices());
   int count = 0;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     const Eigen::Vector3d p = mesh.vertices.col(v);
-    const Eigen::Vector3i key((p / tolerance).array().round().cast<int>());
+    const Key key((p / tolerance).array().round().cast<int64_t>());
     auto [it, inserted] = cell_to_vertex.try_emplace(key, count);
     if (inserted) vertices.col(count++) = p;
     remap[v] = it->second;
