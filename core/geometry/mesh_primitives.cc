@@ -1,5 +1,6 @@
 #include "core/geometry/mesh_primitives.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -20,6 +21,40 @@ bool InTriangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen:
   return d1 >= 0 && d2 >= 0 && d3 >= 0;
 }
 
+// Whether the closed segments ab and cd share a point (exact orientation tests).
+bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                       const Eigen::Vector2d& d) {
+  const double d1 = Cross2(b - a, c - a);
+  const double d2 = Cross2(b - a, d - a);
+  const double d3 = Cross2(d - c, a - c);
+  const double d4 = Cross2(d - c, b - c);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) {
+    return true;
+  }
+  // Collinear cases: an endpoint lying on the other segment.
+  auto on_segment = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q,
+                       const Eigen::Vector2d& r) {
+    return std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+           std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+  };
+  return (d1 == 0 && on_segment(a, b, c)) || (d2 == 0 && on_segment(a, b, d)) ||
+         (d3 == 0 && on_segment(c, d, a)) || (d4 == 0 && on_segment(c, d, b));
+}
+
+// Whether no two non-adjacent edges of the closed polygon touch (O(n^2); outlines are small).
+bool IsSimple(const std::vector<Eigen::Vector2d>& outline) {
+  const int n = static_cast<int>(outline.size());
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // Adjacent through the closing edge.
+      if (SegmentsIntersect(outline[i], outline[(i + 1) % n], outline[j], outline[(j + 1) % n])) {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 double PolygonArea(const std::vector<Eigen::Vector2d>& outline) {
@@ -36,6 +71,11 @@ absl::StatusOr<std::vector<Eigen::Vector3i>> TriangulatePolygon(
   if (n < 3) return absl::InvalidArgumentError(absl::StrCat("polygon has ", n, " vertices"));
   if (PolygonArea(outline) <= 0.0) {
     return absl::InvalidArgumentError("polygon is clockwise or has zero area");
+  }
+  // Ear clipping also "succeeds" on some self-intersecting outlines (a pentagram), giving caps
+  // that do not match the sides: reject them up front.
+  if (!IsSimple(outline)) {
+    return absl::InvalidArgumentError("polygon is not simple: two of its edges intersect");
   }
   std::vector<int> remaining(n);
   for (int i = 0; i < n; ++i) remaining[i] = i;

@@ -31,7 +31,8 @@ absl::StatusOr<TriangleMesh> RevolveProfile(const std::vector<Eigen::Vector2d>& 
                                             int segments = 48);
 
 /// Ear-clipping triangulation of a simple counter-clockwise polygon: index triples.
-/// Errors: kInvalidArgument when no ear is found (self-intersecting or clockwise input).
+/// Errors: kInvalidArgument for fewer than 3 vertices, a clockwise or zero-area outline, two
+/// intersecting edges, or when no ear is found.
 absl::StatusOr<std::vector<Eigen::Vector3i>> TriangulatePolygon(
     const std::vector<Eigen::Vector2d>& outline);
 
