@@ -219,7 +219,10 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
     FITGRASP_ASSIGN_OR_RETURN(const std::string path, r.String(parent, key, field, std::nullopt));
     auto mesh = resolve_mesh(path, scale);
     if (!mesh.ok()) {
-      return r.Error(parent[key], field, std::string(mesh.status().message()));
+      // Keep the resolver's code (kNotFound for a missing file), add where the path was written.
+      const absl::Status located =
+          r.Error(parent[key], field, std::string(mesh.status().message()));
+      return absl::Status(mesh.status().code(), located.message());
     }
     return TransformMesh(*mesh, X_GU);
   };
