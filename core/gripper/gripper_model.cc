@@ -10,6 +10,7 @@
 #include "core/geometry/mesh_primitives.h"
 #include "core/geometry/mesh_sampling.h"
 #include "core/geometry/voxel_filter.h"
+#include "core/gripper/gripper_model_internal.h"
 
 namespace fitgrasp {
 namespace {
@@ -23,7 +24,7 @@ absl::Status ValidateWidths(const GripperSpec& spec) {
         "gripper '", spec.name, "': width must satisfy 0 < min <= initial <= max, got min=",
         spec.min_width, " initial=", spec.initial_width, " max=", spec.max_width));
   }
-  if (spec.max_width > 1.0) {
+  if (spec.max_width > internal::kMaxJawWidth) {
     return absl::InvalidArgumentError(absl::StrCat("gripper '", spec.name, "': width.max ",
                                                    spec.max_width,
                                                    " m is over 1 m: is the file in millimetres?"));
@@ -32,12 +33,12 @@ absl::Status ValidateWidths(const GripperSpec& spec) {
     return absl::InvalidArgumentError(absl::StrCat(
         "gripper '", spec.name, "': width.reference must be > 0, got ", spec.reference_width));
   }
-  if (!(spec.contact_spacing > 0.0) || spec.contact_spacing > 0.02) {
+  if (!(spec.contact_spacing > 0.0) || spec.contact_spacing > internal::kMaxContactSpacing) {
     return absl::InvalidArgumentError(absl::StrCat(
         "gripper '", spec.name, "': sampling.contact_spacing must be in (0, 0.02] m, got ",
         spec.contact_spacing));
   }
-  if (!(spec.contact_allowance >= 0.0) || spec.contact_allowance > 0.01) {
+  if (!(spec.contact_allowance >= 0.0) || spec.contact_allowance > internal::kMaxContactAllowance) {
     return absl::InvalidArgumentError(absl::StrCat(
         "gripper '", spec.name, "': collision.contact_allowance must be in [0, 0.01] m, got ",
         spec.contact_allowance));
@@ -46,6 +47,32 @@ absl::Status ValidateWidths(const GripperSpec& spec) {
 }
 
 }  // namespace
+
+namespace internal {
+
+absl::StatusOr<PointCloud> SampleContactFaces(const FingerSpec& finger, double spacing,
+                                              uint64_t seed) {
+  auto sampled = SampleMeshSurface(finger.contact, {.spacing = spacing, .seed = seed});
+  if (!sampled.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("contact surface: ", sampled.status().message()));
+  }
+  if (sampled->size() < 3) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("contact surface too small to sample: ", sampled->size(),
+                     " samples at spacing ", spacing, " m, at least 3 are needed"));
+  }
+  // Contact normals must point into the grasp: toward −side·y.
+  const double inward = (sampled->normals.row(1).sum() * -finger.side) / sampled->size();
+  if (!(inward > 0.05)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("contact normals point away from the grasp (mean inward component ", inward,
+                     "); flip the contact mesh's triangle winding"));
+  }
+  return sampled;
+}
+
+}  // namespace internal
 
 absl::StatusOr<GripperModel> GripperModel::Create(GripperSpec spec,
                                                   const GripperModelOptions& options) {
@@ -66,22 +93,13 @@ absl::StatusOr<GripperModel> GripperModel::Create(GripperSpec spec,
       return absl::InvalidArgumentError(
           absl::StrCat("gripper '", spec.name, "': finger '", finger.name, "' has no body mesh"));
     }
-    auto sampled = SampleMeshSurface(
-        finger.contact, {.spacing = spec.contact_spacing, .seed = options.sampling_seed + f});
+    auto sampled =
+        internal::SampleContactFaces(finger, spec.contact_spacing, options.sampling_seed + f);
     if (!sampled.ok()) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("gripper '", spec.name, "': finger '", finger.name,
-                       "' contact surface: ", sampled.status().message()));
+      return absl::InvalidArgumentError(absl::StrCat(
+          "gripper '", spec.name, "': finger '", finger.name, "' ", sampled.status().message()));
     }
     dense[f] = *std::move(sampled);
-    // Contact normals must point into the grasp: toward −side·y.
-    const double inward = (dense[f].normals.row(1).sum() * -finger.side) / dense[f].size();
-    if (!(inward > 0.05)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("gripper '", spec.name, "': the contact normals of finger '", finger.name,
-                       "' point away from the grasp (mean inward component ", inward,
-                       "); flip the contact mesh's triangle winding"));
-    }
   }
   GripperModel model;
   model.spec_ = std::move(spec);

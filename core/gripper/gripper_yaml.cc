@@ -1,5 +1,6 @@
 #include "core/gripper/gripper_yaml.h"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "core/common/status_macros.h"
 #include "core/geometry/mesh_io.h"
+#include "core/gripper/gripper_model_internal.h"
 
 namespace fitgrasp {
 namespace {
@@ -213,6 +215,15 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
                    absl::StrCat("need 0 < min <= initial <= max, got min=", spec.min_width,
                                 " initial=", spec.initial_width, " max=", spec.max_width, " m"));
   }
+  if (spec.max_width > internal::kMaxJawWidth) {
+    return r.Error(width["max"], "width.max",
+                   absl::StrCat(spec.max_width, " m is over ", internal::kMaxJawWidth,
+                                " m: a file in millimetres needs 'units: mm'"));
+  }
+  if (!(spec.reference_width > 0)) {
+    return r.Error(width["reference"], "width.reference",
+                   absl::StrCat("must be > 0, got ", spec.reference_width, " m"));
+  }
 
   auto load_mesh = [&](const YAML::Node& parent, const std::string& key,
                        const std::string& field) -> absl::StatusOr<TriangleMesh> {
@@ -233,6 +244,9 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
                    "expected a list of exactly two fingers (sides negative and positive)");
   }
   bool seen[2] = {false, false};
+  // Where each finger's contact mesh was named (by side index), for the checks at the end.
+  std::array<YAML::Node, 2> contact_nodes;
+  std::array<std::string, 2> contact_fields;
   for (size_t i = 0; i < 2; ++i) {
     const YAML::Node f = fingers[i];
     const std::string field = absl::StrCat("fingers[", i, "]");
@@ -251,6 +265,8 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
     FITGRASP_ASSIGN_OR_RETURN(finger.name, r.String(f, "name", field + ".name", side));
     FITGRASP_ASSIGN_OR_RETURN(finger.body, load_mesh(f, "body", field + ".body"));
     FITGRASP_ASSIGN_OR_RETURN(finger.contact, load_mesh(f, "contact", field + ".contact"));
+    contact_nodes[index] = f["contact"];
+    contact_fields[index] = field + ".contact";
   }
 
   if (const YAML::Node palm = root["palm"]) {
@@ -325,6 +341,11 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
         spec.contact_spacing,
         r.Number(s, "contact_spacing", "sampling.contact_spacing", spec.contact_spacing / scale));
     spec.contact_spacing *= scale;
+    if (!(spec.contact_spacing > 0) || spec.contact_spacing > internal::kMaxContactSpacing) {
+      return r.Error(s["contact_spacing"], "sampling.contact_spacing",
+                     absl::StrCat("must be in (0, ", internal::kMaxContactSpacing, "] m, got ",
+                                  spec.contact_spacing, " m"));
+    }
   }
   if (const YAML::Node c = root["collision"]) {
     FITGRASP_RETURN_IF_ERROR(r.CheckKeys(c, "collision", {"contact_allowance"}));
@@ -332,6 +353,21 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
                               r.Number(c, "contact_allowance", "collision.contact_allowance",
                                        spec.contact_allowance / scale));
     spec.contact_allowance *= scale;
+    if (!(spec.contact_allowance >= 0) || spec.contact_allowance > internal::kMaxContactAllowance) {
+      return r.Error(c["contact_allowance"], "collision.contact_allowance",
+                     absl::StrCat("must be in [0, ", internal::kMaxContactAllowance, "] m, got ",
+                                  spec.contact_allowance, " m"));
+    }
+  }
+  // The contact faces must be samplable and face the grasp (GripperModel::Create samples them
+  // again with its own seed; checking here ties a failure to the file, line and field).
+  for (int index = 0; index < 2; ++index) {
+    const auto sampled = internal::SampleContactFaces(spec.fingers[index], spec.contact_spacing,
+                                                      GripperModelOptions{}.sampling_seed + index);
+    if (!sampled.ok()) {
+      return r.Error(contact_nodes[index], contact_fields[index],
+                     std::string(sampled.status().message()));
+    }
   }
   return spec;
 }
