@@ -1,1 +1,12 @@
-
+# Unit tests of fitgrasp_geometry, plus one system test on real meshes (skips without them).
+fitgrasp_add_test(cloud_io_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(cloud_validation_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(mesh_io_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(mesh_primitives_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(mesh_sampling_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(nearest_neighbor_index_test DEPS fitgrasp_geometry Threads::Threads)
+fitgrasp_add_test(normal_estimation_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(point_cloud_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(real_mesh_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(triangle_mesh_test DEPS fitgrasp_geometry)
+fitgrasp_add_test(voxel_filter_test DEPS fitgrasp_geometry)
