@@ -1,3 +1,4 @@
 add_subdirectory(geometry)
 add_subdirectory(gripper)
 add_subdirectory(fitting)
+add_subdirectory(sim)

@@ -1,0 +1,80 @@
+#include "core/sim/object_library.h"
+
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/geometry/triangle_mesh.h"
+#include "tests/core/sim/mesh_oracles.h"
+#include "tests/testing/synthetic.h"
+
+namespace fitgrasp {
+namespace {
+
+constexpr double kChordTolerance = 2e-4;  // Polygonised round parts are slightly undersized.
+
+TEST(ObjectLibraryTest, HasAtLeast25PartsOfManyCategoriesWithUniqueIds) {
+  const std::vector<LibraryObjectInfo>& parts = ListLibraryObjects();
+
+  std::set<std::string> ids, categories;
+  for (const LibraryObjectInfo& p : parts) {
+    ids.insert(p.id);
+    categories.insert(p.category);
+  }
+
+  EXPECT_GE(parts.size(), 25u);
+  EXPECT_EQ(ids.size(), parts.size());
+  EXPECT_GE(categories.size(), 15u);
+  EXPECT_EQ(ListLibraryCategories().size(), categories.size());
+}
+
+TEST(ObjectLibraryTest, EveryPartIsClosedOutwardAndWatertight) {
+  for (const LibraryObjectInfo& info : ListLibraryObjects()) {
+    const absl::StatusOr<LibraryObject> part = MakeLibraryObject(info.id);
+    ASSERT_TRUE(part.ok()) << part.status();
+
+    EXPECT_TRUE(testing::IsClosedManifold(part->mesh)) << info.id;
+    EXPECT_GT(SignedVolume(part->mesh), 1e-7) << info.id;  // > 0.1 cm^3, outward.
+  }
+}
+
+TEST(ObjectLibraryTest, EveryPartFitsTheDefaultGripperOnItsStatedFeature) {
+  const GripperModel& gripper = testing::DefaultGripper();
+
+  for (const LibraryObjectInfo& info : ListLibraryObjects()) {
+    const absl::StatusOr<LibraryObject> part = MakeLibraryObject(info.id);
+    ASSERT_TRUE(part.ok()) << part.status();
+    const GraspFeature& f = info.grasp;
+    const std::vector<double> t = testing::LineCrossings(part->mesh, f.p_OF, f.axis_O);
+    ASSERT_GE(t.size(), 2u) << info.id;
+
+    const double chord = t.back() - t.front();
+    EXPECT_TRUE(testing::PointInMesh(part->mesh, f.p_OF)) << info.id;
+    EXPECT_NEAR(chord, f.width, kChordTolerance) << info.id << ": " << f.description;
+    EXPECT_GE(chord, gripper.min_width()) << info.id;
+    EXPECT_LE(chord, gripper.max_width()) << info.id;
+  }
+}
+
+TEST(ObjectLibraryTest, MeshesAreDeterministic) {
+  const std::string id = ListLibraryObjects().back().id;
+
+  const absl::StatusOr<LibraryObject> a = MakeLibraryObject(id);
+  const absl::StatusOr<LibraryObject> b = MakeLibraryObject(id);
+
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_EQ(a->mesh.vertices, b->mesh.vertices);
+  EXPECT_EQ(a->mesh.triangles, b->mesh.triangles);
+}
+
+TEST(ObjectLibraryTest, UnknownIdIsInvalidArgumentNamingIt) {
+  const absl::StatusOr<LibraryObject> part = MakeLibraryObject("no_such_part");
+
+  ASSERT_FALSE(part.ok());
+  EXPECT_EQ(part.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(part.status().message().find("no_such_part"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fitgrasp
