@@ -35,7 +35,7 @@ find_package(fcl REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 # Debian's VTK (pulled in by PCL's io) links MPI::MPI_C without finding MPI itself.
 find_package(MPI REQUIRED COMPONENTS C)
-find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters)
+find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters sample_consensus segmentation)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)

@@ -1,19 +1,25 @@
 // fitgrasp: the command-line front end.
 //
-//   fitgrasp fit [--mesh FILE | --cloud FILE] [--gripper FILE] [--seeds N] [--seed S] [--json]
+//   fitgrasp plan --cloud FILE.{pcd,ply} [--gripper FILE.yaml] [--explorer baseline]
+//                 [--max-grasps N] [--roi xmin,ymin,zmin,xmax,ymax,zmax] [--seed S] [--json]
+//   fitgrasp fit  [--mesh FILE | --cloud FILE] [--gripper FILE] [--seeds N] [--seed S] [--json]
 //
-// `fit` runs ISF (the paper's Alg. 1) of a gripper on one object from N seeds and prints every
-// fit: pose, width, errors, contact coverage, iterations and time.
+// `plan` runs baseline-ISF on a scene cloud and prints the collision-free grasps best first
+// (DESIGN.md §5); `fit` runs ISF of a gripper on one object from N seeds and prints every fit.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
+#include <thread>
 
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "core/common/data_path.h"
+#include "core/common/thread_pool.h"
 #include "core/fitting/isf.h"
 #include "core/geometry/cloud_io.h"
 #include "core/geometry/cloud_validation.h"
@@ -21,6 +27,7 @@
 #include "core/geometry/mesh_sampling.h"
 #include "core/geometry/normal_estimation.h"
 #include "core/gripper/gripper_yaml.h"
+#include "core/planning/grasp_planner.h"
 
 namespace fitgrasp {
 namespace {
@@ -144,6 +151,143 @@ int RunFit(const FitArgs& args) {
   return 0;
 }
 
+struct PlanArgs {
+  std::string cloud;
+  std::string gripper;
+  std::string explorer = "baseline";
+  std::string roi;
+  std::string bin;
+  double unit_scale = 1.0;
+  int max_grasps = 10;
+  int max_isf_runs = 200;
+  double time_budget_s = 2.0;
+  int threads = 0;
+  uint64_t seed = 1;
+  bool json = false;
+  bool quiet = false;
+};
+
+// "a,b,c,d,e,f" -> six numbers, or an error naming the text.
+absl::StatusOr<std::vector<double>> ParseNumbers(const std::string& text, size_t count,
+                                                 const std::string& what) {
+  std::vector<double> values;
+  for (const absl::string_view part : absl::StrSplit(text, ',')) {
+    double v = 0.0;
+    if (!absl::SimpleAtod(part, &v) || !std::isfinite(v)) {
+      return absl::InvalidArgumentError(absl::StrCat(what, ": '", part, "' is not a number"));
+    }
+    values.push_back(v);
+  }
+  if (values.size() != count) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(what, " needs ", count, " comma-separated numbers, got '", text, "'"));
+  }
+  return values;
+}
+
+nlohmann::json GraspJson(const GraspCandidate& g) {
+  const Eigen::Quaterniond q(g.X_CG.linear());
+  const Eigen::Vector3d p = g.X_CG.translation();
+  return {{"rank", g.rank},
+          {"position", {p.x(), p.y(), p.z()}},
+          {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+          {"width", g.width},
+          {"pregrasp_width", g.pregrasp_width},
+          {"approach", {g.approach_C.x(), g.approach_C.y(), g.approach_C.z()}},
+          {"fit_error", g.fit_error},
+          {"point_to_plane_rms", g.point_to_plane_rms},
+          {"normal_error", g.normal_error},
+          {"coverage", g.coverage},
+          {"collision_free", g.collision_free},
+          {"reachable", g.reachable},
+          {"score", g.score},
+          {"seed_index", g.seed_index},
+          {"found_after_ms", g.found_after_s * 1e3}};
+}
+
+int RunPlan(const PlanArgs& args) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto gripper = LoadGripper(args.gripper);
+  if (!gripper.ok()) return Fail(gripper.status());
+  auto volume = GripperCollisionVolume::Create(*gripper);
+  if (!volume.ok()) return Fail(volume.status());
+  if (args.explorer != "baseline") {
+    return Fail(absl::InvalidArgumentError(
+        absl::StrCat("unknown explorer '", args.explorer, "' (this build has: baseline)")));
+  }
+  PlanRequest request;
+  auto cloud = LoadPointCloud(args.cloud, {.unit_scale = args.unit_scale});
+  if (!cloud.ok()) return Fail(cloud.status());
+  request.cloud = *std::move(cloud);
+  request.seed = args.seed;
+  request.options.max_grasps = args.max_grasps;
+  request.options.max_isf_runs = args.max_isf_runs;
+  request.options.time_budget_s = args.time_budget_s;
+  if (!args.roi.empty()) {
+    auto v = ParseNumbers(args.roi, 6, "--roi");
+    if (!v.ok()) return Fail(v.status());
+    request.roi_C = AlignedBox{{(*v)[0], (*v)[1], (*v)[2]}, {(*v)[3], (*v)[4], (*v)[5]}};
+  }
+  const int threads = args.threads > 0
+                          ? args.threads
+                          : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  ThreadPool pool(threads);
+  const GraspPlanner planner(&pool);
+  if (!args.quiet) {
+    std::fprintf(stderr, "fitgrasp: planning on %s (%d points) with gripper '%s', %d threads\n",
+                 args.cloud.c_str(), request.cloud.size(), gripper->name().c_str(), threads);
+  }
+  int streamed = 0;
+  const auto result = planner.Plan(*gripper, *volume, request, [&](const GraspCandidate& g) {
+    ++streamed;
+    if (!args.quiet) {
+      std::fprintf(stderr, "fitgrasp: grasp %d found after %.1f ms (width %.1f mm, fit %.3f mm)\n",
+                   streamed, g.found_after_s * 1e3, g.width * 1e3, g.point_to_plane_rms * 1e3);
+    }
+  });
+  if (!result.ok()) return Fail(result.status());
+  const double total_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (args.json) {
+    for (const GraspCandidate& g : result->grasps) std::printf("%s\n", GraspJson(g).dump().c_str());
+    nlohmann::json rejections = nlohmann::json::object();
+    for (const auto& [reason, n] : result->rejections) rejections[reason] = n;
+    std::printf("%s\n", nlohmann::json({{"summary",
+                                         {{"grasps", result->grasps.size()},
+                                          {"explorer", result->explorer},
+                                          {"isf_runs", result->isf_runs},
+                                          {"duplicates", result->duplicates},
+                                          {"rejections", rejections},
+                                          {"stop_reason", result->stop_reason},
+                                          {"no_grasp_reason", result->no_grasp_reason},
+                                          {"input_points", result->input_points},
+                                          {"scene_points", result->scene_points},
+                                          {"prepare_ms", result->prepare_ms},
+                                          {"first_grasp_ms", result->first_grasp_ms},
+                                          {"plan_ms", result->total_ms},
+                                          {"total_ms", total_ms}}}})
+                            .dump()
+                            .c_str());
+    return 0;
+  }
+  std::printf("%-4s %-28s %-30s %8s %9s %8s %7s\n", "rank", "position_m", "quaternion_wxyz",
+              "width_mm", "fit_rms_mm", "coverage", "score");
+  for (const GraspCandidate& g : result->grasps) {
+    const Eigen::Quaterniond q(g.X_CG.linear());
+    const Eigen::Vector3d p = g.X_CG.translation();
+    std::printf("%-4d %8.4f %8.4f %8.4f   %6.3f %6.3f %6.3f %6.3f %8.2f %9.3f %8.2f %7.3f\n",
+                g.rank, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), g.width * 1e3,
+                g.point_to_plane_rms * 1e3, g.coverage, g.score);
+  }
+  std::printf("%zu grasps (%s explorer, %d ISF runs, %d duplicates, stop: %s)\n",
+              result->grasps.size(), result->explorer.c_str(), result->isf_runs, result->duplicates,
+              result->stop_reason.c_str());
+  if (result->grasps.empty()) std::printf("%s\n", result->no_grasp_reason.c_str());
+  std::printf("time: prepare %.1f ms, first grasp %.1f ms, plan %.1f ms, total %.1f ms\n",
+              result->prepare_ms, result->first_grasp_ms, result->total_ms, total_ms);
+  return 0;
+}
+
 }  // namespace
 }  // namespace fitgrasp
 
@@ -169,7 +313,33 @@ int main(int argc, char** argv) {
   fit_cmd->add_option("--seed", fit.seed, "Random seed (same seed, same output)")
       ->capture_default_str();
   fit_cmd->add_flag("--json", fit.json, "One JSON object per fit, then a summary object");
+  fitgrasp::PlanArgs plan;
+  plan.cloud = fitgrasp::DataPath("data/demo/scene/cloud.pcd");
+  plan.gripper = fitgrasp::DataPath("grippers/default/gripper.yaml");
+  CLI::App* plan_cmd = app.add_subcommand("plan", "Plan collision-free grasps on a scene cloud");
+  plan_cmd->add_option("--cloud", plan.cloud, "Scene cloud (PCD/PLY, metres, camera frame)")
+      ->capture_default_str();
+  plan_cmd->add_option("--unit-scale", plan.unit_scale, "Multiply coordinates (0.001 for mm)")
+      ->capture_default_str();
+  plan_cmd->add_option("--gripper", plan.gripper, "Gripper YAML")->capture_default_str();
+  plan_cmd->add_option("--explorer", plan.explorer, "baseline (k-means + guided sampling)")
+      ->capture_default_str();
+  plan_cmd->add_option("--max-grasps", plan.max_grasps, "Stop after N distinct grasps")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  plan_cmd->add_option("--max-isf-runs", plan.max_isf_runs, "Seed budget")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  plan_cmd->add_option("--time-budget", plan.time_budget_s, "Seconds")->capture_default_str();
+  plan_cmd->add_option("--roi", plan.roi, "Region of interest xmin,ymin,zmin,xmax,ymax,zmax (m)");
+  plan_cmd->add_option("--threads", plan.threads, "ISF threads (0 = all cores)")
+      ->capture_default_str();
+  plan_cmd->add_option("--seed", plan.seed, "Random seed (same seed, same output)")
+      ->capture_default_str();
+  plan_cmd->add_flag("--json", plan.json, "One JSON object per grasp, then a summary object");
+  plan_cmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
   CLI11_PARSE(app, argc, argv);
   if (fit_cmd->parsed()) return fitgrasp::RunFit(fit);
+  if (plan_cmd->parsed()) return fitgrasp::RunPlan(plan);
   return 0;
 }

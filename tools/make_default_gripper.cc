@@ -8,7 +8,9 @@
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
 // kGrooveRadius about the x axis through the grasp centre, cut kGrooveDepth deep into the inner
 // face, so a 2·kGrooveRadius cylinder centred at the origin touches the whole groove of both
-// fingers at the reference width (the distance between the two groove bottoms).
+// fingers at the reference width (the distance between the two groove bottoms). The fingertip
+// ends 1.4 mm past the groove's lip so a 20 mm shaft lying on a floor can be gripped at its axis
+// without the tips touching the floor.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -27,8 +29,9 @@ constexpr double kGrooveRadius = 0.010;
 constexpr double kGrooveDepth = 0.003;
 constexpr double kBackThickness = 0.006;  // Behind the groove bottom.
 constexpr double kPadHalfWidth = 0.010;   // Along x.
-constexpr double kTipZ = 0.010;           // Fingertip end, beyond the groove's upper lip.
+constexpr double kTipZ = 0.0085;          // Fingertip end, 1.4 mm past the groove lip (see below).
 constexpr double kRootZ = -0.045;         // Where the finger meets the palm.
+constexpr double kTipChamfer = 0.004;     // 45° chamfer on the outer fingertip corner.
 constexpr int kArcSegments = 24;
 
 struct FingerGeometry {
@@ -44,7 +47,11 @@ FingerGeometry PositiveFinger() {
   const double centre = bottom - kGrooveRadius;  // Groove axis, y.
   const double half_angle = std::acos((inner - centre) / kGrooveRadius);
   FingerGeometry g;
-  g.outline = {{inner, kRootZ}, {back, kRootZ}, {back, kTipZ}, {inner, kTipZ}};
+  g.outline = {{inner, kRootZ},
+               {back, kRootZ},
+               {back, kTipZ - kTipChamfer},
+               {back - kTipChamfer, kTipZ},
+               {inner, kTipZ}};
   for (int i = 0; i <= kArcSegments; ++i) {
     const double a = half_angle - 2.0 * half_angle * i / kArcSegments;
     const Eigen::Vector2d p(centre + kGrooveRadius * std::cos(a), kGrooveRadius * std::sin(a));

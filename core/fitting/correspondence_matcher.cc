@@ -20,11 +20,15 @@ Correspondences MatchCorrespondences(const Eigen::Matrix3Xd& p_C, const Eigen::M
   pairs.reserve(static_cast<size_t>(m));
   // Nearest neighbour + normal filter. Filtering normals before duplicates means a facing pair
   // is never beaten to its object point by a closer, non-facing one.
+  const double contact = options.contact_distance > 0.0 ? options.contact_distance
+                                                        : std::max(1.5 * scene.voxel, 0.001);
+  std::array<int, 2> touching = {0, 0};
   for (int i = 0; i < m; ++i) {
     const Neighbor nn = scene.index.Nearest(p_C.col(i));
     if (nn.index < 0) continue;
     if (n_C.col(i).dot(scene.normals.col(nn.index)) > cos_normal) continue;
     pairs.push_back({i, nn.index, nn.distance_squared});
+    if (nn.distance_squared <= contact * contact) ++touching[side[i] < 0 ? 0 : 1];
   }
   // Duplicate filter: one finger sample per object point, the closest (ties: lower sample).
   // An epoch-stamped owner table per thread makes this O(pairs) without sorting.
@@ -95,6 +99,7 @@ Correspondences MatchCorrespondences(const Eigen::Matrix3Xd& p_C, const Eigen::M
   }
 
   Correspondences out;
+  out.touching = touching;
   const int n = static_cast<int>(pairs.size());
   out.p.resize(3, n);
   out.n_f.resize(3, n);

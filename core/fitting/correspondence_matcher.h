@@ -23,6 +23,9 @@ struct CorrespondenceOptions {
   double gate_median = 2.5;
   /// Fewer surviving pairs than this (or a finger without any) rejects the seed.
   int min_pairs = 4;
+  /// A finger sample "touches" the surface when it faces its nearest point within this
+  /// distance, metres; 0 = max(1.5 · scene voxel, 1 mm). Coverage counts touching samples.
+  double contact_distance = 0.0;
 };
 
 /// Why matching could not give a usable set of pairs.
@@ -43,6 +46,9 @@ struct Correspondences {
   std::vector<int> sample_index;           ///< Column of the finger sample in the matcher's input.
   std::vector<int> scene_index;            ///< Index of the object point in the scene level.
   std::array<int, 2> per_finger = {0, 0};  ///< Pairs on side −1 and side +1.
+  /// Finger samples touching the surface (facing, within contact_distance), per finger,
+  /// counted before duplicates are removed: how much of each fingertip is in contact.
+  std::array<int, 2> touching = {0, 0};
   MatchStatus status = MatchStatus::kOk;
   int size() const { return static_cast<int>(p.cols()); }
 };

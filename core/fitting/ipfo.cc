@@ -49,6 +49,11 @@ void PalmNormalEquations(const Eigen::Matrix3Xd& p, const Eigen::Matrix3Xd& n_f,
 
 }  // namespace
 
+void PalmNormalEquations(const Correspondences& c, double alpha, const Eigen::Vector3d& centroid,
+                         Eigen::Matrix<double, 6, 6>* H, Eigen::Matrix<double, 6, 1>* g) {
+  PalmNormalEquations(c.p, c.n_f, c.q, c.n_q, alpha, centroid, H, g);
+}
+
 double FittingError(const Correspondences& c, double alpha, double* point_to_plane) {
   return Error(c.p, c.n_f, c.q, c.n_q, alpha, point_to_plane);
 }

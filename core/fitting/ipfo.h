@@ -45,6 +45,11 @@ struct IpfoResult {
 IpfoResult SolveIpfo(const Correspondences& c, const Eigen::Vector3d& jaw_axis_C, double width,
                      double min_width, double max_width, const IpfoOptions& options = {});
 
+/// Gauss–Newton normal equations of the palm step for pairs `c` as they stand, linearised about
+/// `centroid`: H (6×6, rotation first) and g, so that H·(r, t) = g is one undamped palm step.
+void PalmNormalEquations(const Correspondences& c, double alpha, const Eigen::Vector3d& centroid,
+                         Eigen::Matrix<double, 6, 6>* H, Eigen::Matrix<double, 6, 1>* g);
+
 /// E and its point-to-plane term for pairs `c` as they stand.
 double FittingError(const Correspondences& c, double alpha, double* point_to_plane = nullptr);
 

@@ -162,7 +162,9 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
   result.width_at_limit = width <= gripper.min_width() + 1e-9 * span + 1e-12 ||
                           width >= gripper.max_width() - 1e-9 * span - 1e-12;
   result.correspondences = final_pairs.per_finger;
-  result.coverage = static_cast<double>(final_pairs.size()) / gripper.contact_samples(0).size();
+  result.touching = final_pairs.touching;
+  result.coverage = static_cast<double>(final_pairs.touching[0] + final_pairs.touching[1]) /
+                    gripper.contact_samples(0).size();
   if (final_pairs.status != MatchStatus::kOk) {
     result.outcome = OutcomeOf(final_pairs.status);
     result.reason = absl::StrCat("final pose: ", IsfOutcomeName(result.outcome));

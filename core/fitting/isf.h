@@ -54,8 +54,9 @@ struct IsfResult {
   double point_rms = 0.0;           ///< RMS of |p̂ − q| over the final pairs, metres.
   double normal_error = 0.0;        ///< Mean (1 + n̂·n_q) over the final pairs (0 = opposed).
   std::array<int, 2> correspondences = {0, 0};  ///< Final pairs on finger −y and +y.
-  double coverage = 0.0;                        ///< Final pairs / level-0 contact samples, 0..1.
-  std::vector<int> iterations_per_level;        ///< [l] = iterations spent at level l.
+  std::array<int, 2> touching = {0, 0};   ///< Level-0 samples touching the surface, per finger.
+  double coverage = 0.0;                  ///< Touching samples / level-0 contact samples, 0..1.
+  std::vector<int> iterations_per_level;  ///< [l] = iterations spent at level l.
   int total_iterations = 0;
   int ipfo_rounds = 0;  ///< Palm+finger rounds summed over all IPFO calls.
   bool ok() const {

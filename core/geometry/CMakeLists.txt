@@ -10,6 +10,7 @@ fitgrasp_add_library(fitgrasp_geometry
     mesh_sampling.cc
     nearest_neighbor_index.cc
     normal_estimation.cc
+    plane_segmentation.cc
     point_cloud.cc
     triangle_mesh.cc
     voxel_filter.cc

@@ -1,8 +1,10 @@
 #include "tests/testing/synthetic.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
+#include <vector>
 
 #include "core/geometry/mesh_primitives.h"
 #include "core/geometry/mesh_sampling.h"
@@ -106,6 +108,51 @@ PointCloud Perturb(const PointCloud& cloud, double sigma, double drop_fraction, 
     }
   }
   return out;
+}
+
+PointCloud TableOnly(double table_z, double spacing) {
+  PointCloud cloud;
+  const int n = static_cast<int>(std::round(0.2 / spacing)) + 1;
+  cloud.points.resize(3, n * n);
+  cloud.normals.resize(3, n * n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      cloud.points.col(i * n + j) =
+          Eigen::Vector3d(-0.1 + i * spacing, -0.1 + j * spacing, table_z);
+      cloud.normals.col(i * n + j) = -Eigen::Vector3d::UnitZ();
+    }
+  }
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
+PointCloud ShaftOnTable(double radius, double table_z, double spacing) {
+  const PointCloud table = TableOnly(table_z, spacing);
+  const Eigen::Isometry3d X_CO = Pose({0.0, 0.0, table_z - radius}, {0, 0, 0});
+  const PointCloud shaft = SampleMesh(CylinderAlongX(radius, 0.08), spacing, X_CO);
+  std::vector<Eigen::Vector3d> p, n;
+  for (int i = 0; i < table.size(); ++i) {
+    const Eigen::Vector3d q = table.points.col(i);
+    // The shaft hides the table strip under it.
+    if (std::abs(q.x()) <= 0.04 && std::abs(q.y()) < radius) continue;
+    p.push_back(q);
+    n.push_back(table.normals.col(i));
+  }
+  for (int i = 0; i < shaft.size(); ++i) {
+    const Eigen::Vector3d q = shaft.points.col(i);
+    if (shaft.normals.col(i).dot(-q) <= 0.0) continue;  // Faces away from the camera.
+    p.push_back(q);
+    n.push_back(shaft.normals.col(i));
+  }
+  PointCloud cloud;
+  cloud.points.resize(3, static_cast<Eigen::Index>(p.size()));
+  cloud.normals.resize(3, static_cast<Eigen::Index>(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) {
+    cloud.points.col(static_cast<Eigen::Index>(i)) = p[i];
+    cloud.normals.col(static_cast<Eigen::Index>(i)) = n[i];
+  }
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
 }
 
 Eigen::Isometry3d Pose(const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation_vector) {

@@ -40,6 +40,14 @@ GripperModel FlatPadGripper(double min_width, double max_width, double width, do
 /// Adds N(0, sigma) noise along each axis and drops a `drop_fraction` of the points at random.
 PointCloud Perturb(const PointCloud& cloud, double sigma, double drop_fraction, uint64_t seed);
 
+/// What a camera at the origin looking down +z sees of a 20 mm shaft (radius `radius`, along x,
+/// 80 mm long) lying on a table at z = `table_z`: the table plane (0.2 m square) and the shaft's
+/// upper half, sampled at `spacing`, normals toward the camera, sensor origin set.
+PointCloud ShaftOnTable(double radius = 0.010, double table_z = 0.5, double spacing = 0.001);
+
+/// Only the table of ShaftOnTable: nothing a 10-30 mm jaw can grasp.
+PointCloud TableOnly(double table_z = 0.5, double spacing = 0.001);
+
 /// Rigid transform from a translation and a rotation vector (axis·angle, rad).
 Eigen::Isometry3d Pose(const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation_vector);
 

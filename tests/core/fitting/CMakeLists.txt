@@ -1,3 +1,4 @@
 fitgrasp_add_test(isf_test DEPS fitgrasp_fitting)
 fitgrasp_add_test(ipfo_test DEPS fitgrasp_fitting)
 fitgrasp_add_test(correspondence_matcher_test DEPS fitgrasp_fitting)
+fitgrasp_add_test(free_rotation_test DEPS fitgrasp_fitting)

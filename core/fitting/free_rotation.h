@@ -1,0 +1,46 @@
+#pragma once
+
+#include <optional>
+
+#include "absl/status/statusor.h"
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/fitting/isf.h"
+
+namespace fitgrasp {
+
+/// A rotation the fit does not constrain (e.g. about the axis of a round part in a groove):
+/// the line through `point` along `axis` (unit), both in the scene frame.
+struct FreeRotation {
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  double stiffness_ratio = 0.0;  ///< Its stiffness / mean rotational stiffness (0 = free).
+};
+
+/// The least-constrained rotation of pairs `c` after the best compensating translation (the
+/// smallest eigenvector of the rotation block's Schur complement of the point-to-plane normal
+/// matrix), if its stiffness is below `max_ratio` of the mean. Only the contact geometry counts:
+/// the normal-opposition term would add spurious stiffness from faceted normals.
+std::optional<FreeRotation> FindFreeRotation(const Correspondences& c, double max_ratio = 0.06);
+
+/// Options for AlignFreeRotation.
+struct FreeRotationOptions {
+  double max_ratio = 0.06;  ///< What counts as free (see FindFreeRotation).
+  /// Accept the aligned fit only if its fit error is at most this factor of the original's.
+  double max_error_growth = 1.5;
+  int polish_iterations = 40;  ///< Level-0 ISF iterations after the turn.
+};
+
+/// Past the paper: when the converged fit `fit` leaves a rotation free, ISF's final orientation
+/// about it is arbitrary (and often tilts the approach into the floor). Turns the fit about that
+/// axis to bring its approach z_G as close as possible to `preferred_approach_C`, then polishes
+/// with level-0 ISF. Returns the aligned fit, or `fit` unchanged when nothing is free, the
+/// turn is negligible, or the polished fit is worse. Errors: only for bad options.
+absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const ScenePyramid& scene,
+                                            const IsfResult& fit,
+                                            const Eigen::Vector3d& preferred_approach_C,
+                                            const IsfOptions& isf = {},
+                                            const FreeRotationOptions& options = {});
+
+}  // namespace fitgrasp

@@ -1,0 +1,12 @@
+# fitgrasp_planning: baseline-ISF planning (explorers, guided sampling, collision, ranking).
+fitgrasp_add_library(fitgrasp_planning
+  SOURCES
+    baseline_explorer.cc
+    bin_model.cc
+    explorer.cc
+    grasp_collision_checker.cc
+    grasp_planner.cc
+    kmeans.cc
+    mesh_volume.cc
+    planning_scene.cc
+  PUBLIC_DEPS fitgrasp_fitting fitgrasp_common)

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "core/geometry/point_cloud.h"
+#include "core/gripper/gripper_model.h"
+#include "core/planning/mesh_volume.h"
+
+namespace fitgrasp {
+
+/// Options of the gripper-vs-scene collision test.
+struct CollisionCheckOptions {
+  /// The straight approach: the gripper comes in along +z_G from this far back, metres.
+  double approach_distance = 0.10;
+  /// Fingers approach opened by this much per side beyond the fitted width (clamped to d_max).
+  double pregrasp_clearance = 0.005;
+  /// Intermediate widths checked while the jaw closes from the pre-grasp width to the fit.
+  int closing_steps = 2;
+};
+
+/// Which part of the gripper hit the scene, and when.
+struct CollisionVerdict {
+  bool collision_free = true;
+  std::string part;   ///< e.g. "finger:left", "palm:body", "wrist:adapter".
+  std::string phase;  ///< "grasp" (fitted pose), "approach" (swept), "closing".
+  int point = -1;     ///< Index of the obstacle point hit.
+};
+
+/// The gripper as solids for collision tests, built once per gripper (thread-safe, immutable):
+/// finger bodies (moving with the width), palm and wrist parts, and the contact faces where
+/// scene points closer than the gripper's contact_allowance count as contact, not collision.
+class GripperCollisionVolume {
+ public:
+  struct Part {
+    std::string name;
+    int finger = -1;  ///< 0 or 1 for finger bodies (translated with the width), else -1.
+    MeshVolume volume;
+    const TriangleMesh* contact = nullptr;  ///< Contact faces (fingers only), at reference width.
+  };
+
+  /// Errors: kInvalidArgument when a part mesh cannot be made a volume.
+  static absl::StatusOr<GripperCollisionVolume> Create(const GripperModel& gripper);
+
+  const std::vector<Part>& parts() const { return parts_; }
+  const GripperModel& gripper() const { return *gripper_; }
+
+ private:
+  GripperCollisionVolume() = default;
+  const GripperModel* gripper_ = nullptr;  // Not owned; must outlive this object.
+  std::vector<Part> parts_;
+};
+
+/// Obstacle points (scene cloud plus sampled bin surfaces) in the scene frame C, bucketed on a
+/// dense grid once per request; thread-safe queries.
+class SceneCollisionChecker {
+ public:
+  /// `points_C`: obstacles, 3xN, metres. `cell`: grid cell, metres.
+  explicit SceneCollisionChecker(const Eigen::Matrix3Xd& points_C, double cell = 0.008);
+
+  /// Tests the gripper at pose X_CG and jaw `width`: the fitted pose (contact allowance at the
+  /// contact faces), the straight approach swept back along −z_G with opened fingers, and the
+  /// closing motion. Returns the first hit found.
+  CollisionVerdict Check(const GripperCollisionVolume& gripper, const Eigen::Isometry3d& X_CG,
+                         double width, const CollisionCheckOptions& options = {}) const;
+
+  int size() const { return static_cast<int>(points_.cols()); }
+
+ private:
+  // Calls visit(i) for every obstacle point in the grid cells overlapping `box` (frame C).
+  template <typename Visit>
+  bool AnyInBox(const AlignedBox& box, Visit&& visit) const;
+
+  Eigen::Matrix3Xd points_;
+  AlignedBox bounds_;
+  double cell_;
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Zero();
+  std::vector<int> cell_start_;  // CSR: points of cell c are order_[cell_start_[c] .. [c+1]).
+  std::vector<int> order_;
+};
+
+}  // namespace fitgrasp

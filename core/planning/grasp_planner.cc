@@ -1,0 +1,276 @@
+#include "core/planning/grasp_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "absl/strings/str_cat.h"
+
+#include "core/common/status_macros.h"
+
+namespace fitgrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// The outcome of one seed: an accepted grasp or a rejection reason, and its regret.
+struct SeedEvaluation {
+  bool accepted = false;
+  std::string reason;
+  double regret = 1.0;
+  GraspCandidate grasp;
+};
+
+// Regret of a seed for the guided sampling: fitting error, collision and reachability
+// (paper Sec. III-B.2), each in [0, 1]; ISF losing the surface is the worst outcome.
+double Regret(double fit_term, bool collision, bool unreachable) {
+  return std::clamp(
+      0.5 * fit_term + 0.3 * (collision ? 1.0 : 0.0) + 0.2 * (unreachable ? 1.0 : 0.0), 0.0, 1.0);
+}
+
+SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolume& collision,
+                        const PlanningScene& scene, const PlannerOptions& o, const Seed& seed) {
+  SeedEvaluation e;
+  auto fit = RunIsf(gripper, scene.pyramid(), seed.X_CG, seed.width, o.isf);
+  if (fit.ok() && fit->ok() && o.align_free_rotation) {
+    fit = AlignFreeRotation(gripper, scene.pyramid(), *fit, o.explorer.pose.approach_axis_C, o.isf,
+                            o.free_rotation);
+  }
+  if (!fit.ok() || !fit->ok()) {
+    e.reason = fit.ok() ? absl::StrCat("isf:", IsfOutcomeName(fit->outcome)) : "isf:error";
+    e.regret = 1.0;
+    return e;
+  }
+  const double fit_term = std::min(1.0, fit->point_to_plane_rms / o.max_point_to_plane_rms);
+  GraspCandidate& g = e.grasp;
+  g.X_CG = fit->X_CG;
+  g.width = fit->width;
+  g.fit_error = fit->fit_error;
+  g.point_to_plane_rms = fit->point_to_plane_rms;
+  g.point_rms = fit->point_rms;
+  g.normal_error = fit->normal_error;
+  g.coverage = fit->coverage;
+  g.correspondences = fit->correspondences;
+  g.seed_index = seed.index;
+  g.region = seed.region;
+  g.approach_C = fit->X_CG.linear().col(2);
+  g.approach_distance = o.collision.approach_distance;
+  g.pregrasp_width =
+      std::min(gripper.max_width(), fit->width + 2.0 * o.collision.pregrasp_clearance);
+  g.score = 1.0 / (1.0 + fit->fit_error / o.score_fit_error);
+  if (fit->width_at_limit) {
+    e.reason = "width_limit";
+    e.regret = Regret(1.0, false, false);
+    return e;
+  }
+  const ContactSamples& samples = gripper.contact_samples(0);
+  for (int f = 0; f < 2; ++f) {
+    const int total = samples.count(f == 0 ? -1 : 1);
+    if (fit->touching[static_cast<size_t>(f)] < o.min_finger_coverage * total) {
+      e.reason = "low_coverage";
+      e.regret = Regret(1.0, false, false);
+      return e;
+    }
+  }
+  if (fit->point_to_plane_rms > o.max_point_to_plane_rms) {
+    e.reason = "poor_fit";
+    e.regret = Regret(1.0, false, false);
+    return e;
+  }
+  const Eigen::Vector3d p = fit->X_CG.translation();
+  if (scene.roi() && !scene.roi()->Contains(p)) {
+    e.reason = "outside_roi";
+    e.regret = Regret(fit_term, false, true);
+    return e;
+  }
+  const double cos_reach = std::cos(o.reach_cone_half_angle);
+  if (g.approach_C.dot(o.explorer.pose.approach_axis_C.normalized()) < cos_reach ||
+      (o.workspace_C && !o.workspace_C->Contains(p))) {
+    g.reachable = false;
+    e.reason = "unreachable";
+    e.regret = Regret(fit_term, false, true);
+    return e;
+  }
+  const CollisionVerdict verdict =
+      scene.obstacles().Check(collision, fit->X_CG, fit->width, o.collision);
+  if (!verdict.collision_free) {
+    g.collision_free = false;
+    e.reason = absl::StrCat("collision:", verdict.phase);
+    e.regret = Regret(fit_term, true, false);
+    return e;
+  }
+  e.accepted = true;
+  e.regret = Regret(fit_term, false, false);
+  return e;
+}
+
+bool SameGrasp(const GraspCandidate& a, const GraspCandidate& b, const PlannerOptions& o) {
+  if ((a.X_CG.translation() - b.X_CG.translation()).norm() > o.dedup_distance) return false;
+  const Eigen::Matrix3d R = a.X_CG.linear().transpose() * b.X_CG.linear();
+  double angle = Eigen::AngleAxisd(R).angle();
+  if (o.symmetric_fingers) {
+    const Eigen::Matrix3d flipped =
+        R * Eigen::AngleAxisd(std::numbers::pi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    angle = std::min(angle, Eigen::AngleAxisd(flipped).angle());
+  }
+  return angle <= o.dedup_angle;
+}
+
+std::string Describe(const std::string& reason) {
+  if (reason.rfind("isf:", 0) == 0) return "ISF lost the surface (" + reason.substr(4) + ")";
+  if (reason == "width_limit") return "the parts are wider or thinner than the jaw range";
+  if (reason == "low_coverage") return "too little of the fingertips touches the surface";
+  if (reason == "poor_fit") return "the fingertips do not fit the surface closely enough";
+  if (reason == "outside_roi") return "fits fall outside the region of interest";
+  if (reason == "unreachable") return "fits lie outside the approach cone or workspace";
+  if (reason.rfind("collision:", 0) == 0) return "every fit collides (" + reason.substr(10) + ")";
+  return reason;
+}
+
+}  // namespace
+
+absl::Status Validate(const PlannerOptions& o) {
+  if (o.max_grasps < 1)
+    return absl::InvalidArgumentError(absl::StrCat("max_grasps must be >= 1, got ", o.max_grasps));
+  if (o.max_isf_runs < 1)
+    return absl::InvalidArgumentError(
+        absl::StrCat("max_isf_runs must be >= 1, got ", o.max_isf_runs));
+  if (o.batch_size < 1 || o.batch_size > 256) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("batch_size must be in [1, 256], got ", o.batch_size));
+  }
+  if (!(o.time_budget_s > 0.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("time_budget_s must be > 0, got ", o.time_budget_s));
+  }
+  if (!(o.min_finger_coverage >= 0.0 && o.min_finger_coverage <= 1.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("min_finger_coverage must be in [0, 1], got ", o.min_finger_coverage));
+  }
+  if (!(o.max_point_to_plane_rms > 0.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("max_point_to_plane_rms must be > 0, got ", o.max_point_to_plane_rms));
+  }
+  if (!(o.explorer.pose.approach_axis_C.norm() > 1e-9) ||
+      !o.explorer.pose.approach_axis_C.allFinite()) {
+    return absl::InvalidArgumentError("approach axis must be a finite non-zero vector");
+  }
+  if (!(o.collision.approach_distance >= 0.0) || o.collision.closing_steps < 0) {
+    return absl::InvalidArgumentError("collision.approach_distance and closing_steps must be >= 0");
+  }
+  FITGRASP_RETURN_IF_ERROR(Validate(o.isf));
+  return Validate(o.scene);
+}
+
+absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
+                                              const GripperCollisionVolume& collision,
+                                              const PlanRequest& request,
+                                              const GraspCallback& on_grasp,
+                                              const PlanControl& control,
+                                              Explorer* explorer) const {
+  const PlannerOptions& o = request.options;
+  FITGRASP_RETURN_IF_ERROR(Validate(o));
+  Clock::time_point deadline = control.start + std::chrono::duration_cast<Clock::duration>(
+                                                   std::chrono::duration<double>(o.time_budget_s));
+  if (control.deadline) deadline = std::min(deadline, *control.deadline);
+  auto cancelled = [&] { return control.cancel != nullptr && control.cancel->load(); };
+
+  FITGRASP_ASSIGN_OR_RETURN(
+      const PlanningScene scene,
+      PlanningScene::Build(request.cloud, request.roi_C, request.bin, o.scene));
+  if (cancelled()) return absl::CancelledError("plan cancelled while preparing the scene");
+  BaselineExplorer baseline(o.explorer);
+  Explorer* ex = explorer != nullptr ? explorer : &baseline;
+  FITGRASP_RETURN_IF_ERROR(ex->Start(scene, gripper.initial_width(), request.seed));
+
+  PlanResult result;
+  result.explorer = ex->name();
+  result.input_points = scene.input_points();
+  result.scene_points = scene.cloud().size();
+  result.prepare_ms = scene.prepare_ms();
+  std::vector<GraspCandidate> accepted;
+  result.stop_reason = "isf_budget";
+  while (true) {
+    if (static_cast<int>(accepted.size()) >= o.max_grasps) {
+      result.stop_reason = "max_grasps";
+      break;
+    }
+    if (result.isf_runs >= o.max_isf_runs) break;
+    if (cancelled()) {
+      result.stop_reason = "cancelled";
+      break;
+    }
+    if (Clock::now() >= deadline) {
+      result.stop_reason =
+          control.deadline && *control.deadline <= deadline ? "deadline" : "time_budget";
+      break;
+    }
+    const std::vector<Seed> seeds =
+        ex->Propose(std::min(o.batch_size, o.max_isf_runs - result.isf_runs));
+    if (seeds.empty()) {
+      result.stop_reason = "explorer_exhausted";
+      break;
+    }
+    std::vector<SeedEvaluation> evaluations(seeds.size());
+    auto run = [&](int i) {
+      if (cancelled()) {
+        evaluations[static_cast<size_t>(i)].reason = "cancelled";
+        return;
+      }
+      evaluations[static_cast<size_t>(i)] =
+          Evaluate(gripper, collision, scene, o, seeds[static_cast<size_t>(i)]);
+    };
+    if (pool_ != nullptr) {
+      pool_->ParallelFor(static_cast<int>(seeds.size()), run);
+    } else {
+      for (int i = 0; i < static_cast<int>(seeds.size()); ++i) run(i);
+    }
+    // Report and accept in seed order: identical seeds give identical output on any pool.
+    for (size_t i = 0; i < seeds.size(); ++i) {
+      SeedEvaluation& e = evaluations[i];
+      if (e.reason == "cancelled") continue;
+      ++result.isf_runs;
+      if (e.accepted) {
+        const bool duplicate =
+            std::any_of(accepted.begin(), accepted.end(),
+                        [&](const GraspCandidate& a) { return SameGrasp(a, e.grasp, o); });
+        if (duplicate) {
+          ++result.duplicates;
+          ex->Report(seeds[i], std::min(1.0, e.regret + 0.25));
+          continue;
+        }
+        ex->Report(seeds[i], e.regret);
+        if (static_cast<int>(accepted.size()) >= o.max_grasps) continue;
+        e.grasp.found_after_s = std::chrono::duration<double>(Clock::now() - control.start).count();
+        if (result.first_grasp_ms < 0) result.first_grasp_ms = Ms(control.start, Clock::now());
+        accepted.push_back(e.grasp);
+        if (on_grasp) on_grasp(accepted.back());
+      } else {
+        ex->Report(seeds[i], e.regret);
+        ++result.rejections[e.reason];
+      }
+    }
+  }
+  std::stable_sort(
+      accepted.begin(), accepted.end(),
+      [](const GraspCandidate& a, const GraspCandidate& b) { return a.score > b.score; });
+  for (size_t i = 0; i < accepted.size(); ++i) accepted[i].rank = static_cast<int>(i);
+  result.grasps = std::move(accepted);
+  if (result.grasps.empty()) {
+    auto most = std::max_element(result.rejections.begin(), result.rejections.end(),
+                                 [](const auto& a, const auto& b) { return a.second < b.second; });
+    result.no_grasp_reason =
+        most == result.rejections.end()
+            ? "no seed was evaluated (" + result.stop_reason + ")"
+            : absl::StrCat("no grasp found in ", result.isf_runs,
+                           " ISF runs: ", Describe(most->first), " (", most->second, " runs)");
+  }
+  result.total_ms = Ms(control.start, Clock::now());
+  return result;
+}
+
+}  // namespace fitgrasp

@@ -1,0 +1,124 @@
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+
+#include "core/common/thread_pool.h"
+#include "core/fitting/free_rotation.h"
+#include "core/fitting/isf.h"
+#include "core/gripper/gripper_model.h"
+#include "core/planning/baseline_explorer.h"
+#include "core/planning/bin_model.h"
+#include "core/planning/explorer.h"
+#include "core/planning/grasp_candidate.h"
+#include "core/planning/grasp_collision_checker.h"
+#include "core/planning/planning_scene.h"
+
+namespace fitgrasp {
+
+/// Planner options; every field has a default and is validated once per request.
+struct PlannerOptions {
+  int max_grasps = 10;     ///< Stop after this many accepted, distinct grasps (>= 1).
+  int max_isf_runs = 200;  ///< Seed budget (guided-sampling samples), >= 1.
+  /// Seeds evaluated per round of guided sampling. Fixed (not the thread count) so that one seed
+  /// gives one output on any machine.
+  int batch_size = 4;
+  double time_budget_s = 2.0;  ///< Planning stops this long after the request started.
+  /// Accept: width strictly inside [d_min, d_max], at least this fraction of each finger's
+  /// contact samples in contact, and a point-to-plane RMS at most max_point_to_plane_rms.
+  double min_finger_coverage = 0.15;
+  double max_point_to_plane_rms = 0.0015;  ///< Metres.
+  /// Reachability: approach within this angle of the approach axis (rad, 60°), and the grasp
+  /// point inside `workspace_C` when given.
+  double reach_cone_half_angle = 1.0471975511965976;
+  std::optional<AlignedBox> workspace_C = std::nullopt;
+  /// Two grasps closer than this (m and rad) are the same grasp; the later one is dropped.
+  double dedup_distance = 0.005;
+  double dedup_angle = 0.2617993877991494;  ///< 15°.
+  /// Fingers are mirror images: a grasp turned by π about its approach axis is the same grasp.
+  bool symmetric_fingers = true;
+  /// Fit error at which the score is 0.5 (score = 1 / (1 + fit_error / score_fit_error)), m².
+  double score_fit_error = 1e-6;
+  /// Turn fits with a free rotation (round parts in grooves) toward the approach axis
+  /// (AlignFreeRotation) before checking them.
+  bool align_free_rotation = true;
+  FreeRotationOptions free_rotation = {};
+  BaselineExplorerOptions explorer = {};
+  IsfOptions isf = {};
+  CollisionCheckOptions collision = {};
+  ScenePreparationOptions scene = {};
+};
+
+/// kInvalidArgument naming the bad field.
+absl::Status Validate(const PlannerOptions& options);
+
+/// One planning request. The cloud is in frame C (usually the camera), metres.
+struct PlanRequest {
+  PointCloud cloud;
+  std::optional<AlignedBox> roi_C = std::nullopt;  ///< Seeds and grasp points must lie inside.
+  std::optional<BinModel> bin = std::nullopt;      ///< Bin walls/floor as obstacles.
+  uint64_t seed = 1;                               ///< Every random choice derives from it.
+  PlannerOptions options = {};
+};
+
+/// Cooperative stop signals, checked between ISF runs.
+struct PlanControl {
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  /// Hard stop (e.g. the RPC deadline); the earlier of this and start + time_budget_s applies.
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  const std::atomic<bool>* cancel = nullptr;  ///< Not owned; may be null.
+};
+
+/// What a plan did and why it stopped.
+struct PlanResult {
+  std::vector<GraspCandidate> grasps;  ///< Best first (rank 0 = best).
+  std::string stop_reason;             ///< "max_grasps", "isf_budget", "time_budget", ...
+  std::string explorer;
+  int isf_runs = 0;
+  std::map<std::string, int>
+      rejections;  ///< Reason -> count (isf:*, width_limit, collision:*, ...).
+  int duplicates = 0;
+  int input_points = 0;
+  int scene_points = 0;
+  double prepare_ms = 0.0;
+  double first_grasp_ms = -1.0;  ///< -1 when none was found.
+  double total_ms = 0.0;
+  /// Set when no grasp was found: the most common rejection, in words.
+  std::string no_grasp_reason;
+};
+
+/// Receives each accepted grasp (rank not yet known) as soon as its batch has been checked, in
+/// seed order, on the thread that called Plan.
+using GraspCallback = std::function<void(const GraspCandidate&)>;
+
+/// Baseline-ISF (and later RCNN-ISF) planning: explorer seeds → ISF per seed on the pool →
+/// checks (width, fit, reach, collision) → de-duplication → best-first list. Thread-safe: one
+/// planner may serve concurrent requests (it keeps no per-request state).
+class GraspPlanner {
+ public:
+  /// `pool` runs the ISF work (not owned, may be null: everything runs on the caller's thread).
+  explicit GraspPlanner(ThreadPool* pool = nullptr) : pool_(pool) {}
+
+  /// Plans on `request` with `gripper` (and its collision volume, built once per gripper).
+  /// `explorer` may be null (the baseline explorer is used). A plan with no grasp is a result
+  /// (empty list with no_grasp_reason), not an error. Errors: kInvalidArgument for bad input or
+  /// options, kCancelled when cancelled before the scene was ready.
+  absl::StatusOr<PlanResult> Plan(const GripperModel& gripper,
+                                  const GripperCollisionVolume& collision,
+                                  const PlanRequest& request, const GraspCallback& on_grasp = {},
+                                  const PlanControl& control = {},
+                                  Explorer* explorer = nullptr) const;
+
+ private:
+  ThreadPool* pool_;
+};
+
+}  // namespace fitgrasp

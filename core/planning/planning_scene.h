@@ -1,0 +1,81 @@
+#pragma once
+
+#include <optional>
+
+#include "absl/status/statusor.h"
+
+#include "core/fitting/scene_pyramid.h"
+#include "core/geometry/cloud_validation.h"
+#include "core/geometry/normal_estimation.h"
+#include "core/geometry/plane_segmentation.h"
+#include "core/geometry/point_cloud.h"
+#include "core/planning/bin_model.h"
+#include "core/planning/grasp_collision_checker.h"
+
+namespace fitgrasp {
+
+/// How a request's cloud becomes the planning scene.
+struct ScenePreparationOptions {
+  /// Thin the cloud on a voxel of this size before anything else, metres (0 = keep all points).
+  double voxel = 0.0015;
+  CloudLimits limits = {};
+  NormalEstimationOptions normals = {};  ///< Used when the request has no normals.
+  ScenePyramidOptions pyramid = {};
+  double bin_sample_spacing = 0.003;  ///< Spacing of the bin-model obstacle samples, metres.
+  double obstacle_cell = 0.008;       ///< Collision grid cell, metres.
+  /// Leave the dominant plane (bin floor, table) out of the seeding region: a floor is never
+  /// grasped, and k-means centres there waste ISF runs. It stays an obstacle and ISF surface.
+  bool exclude_support_plane = true;
+  PlaneSegmentationOptions support_plane = {};
+};
+
+/// kInvalidArgument naming the bad field.
+absl::Status Validate(const ScenePreparationOptions& options);
+
+/// A request's scene, prepared once and shared read-only by every ISF run and check: the thinned
+/// cloud with normals (the surface ISF fits to), the region of interest (where seeds and grasp
+/// centres may be), the ISF pyramid and the obstacle points (cloud + bin model). Thread-safe.
+class PlanningScene {
+ public:
+  /// Validates the cloud (finite, sane extents: millimetre clouds are refused with a hint),
+  /// thins it, estimates normals if missing (oriented toward the sensor origin, default the frame
+  /// origin), crops the region, indexes everything. Errors: kInvalidArgument naming the problem
+  /// (empty cloud, NaN, bad ROI, ROI with no point, bad bin).
+  static absl::StatusOr<PlanningScene> Build(const PointCloud& cloud_C,
+                                             const std::optional<AlignedBox>& roi_C,
+                                             const std::optional<BinModel>& bin,
+                                             const ScenePreparationOptions& options = {});
+
+  const PointCloud& cloud() const { return cloud_; }
+  const PointCloud& region() const { return region_; }
+  /// The region without the support plane (when found and excluded): where seeds are drawn.
+  const PointCloud& seed_region() const { return seed_region_; }
+  /// The support plane that was left out of seeding, if any.
+  const std::optional<PlaneFit>& support_plane() const { return support_plane_; }
+  const std::optional<AlignedBox>& roi() const { return roi_; }
+  const ScenePyramid& pyramid() const { return pyramid_; }
+  const SceneCollisionChecker& obstacles() const { return obstacles_; }
+  int input_points() const { return input_points_; }
+  double prepare_ms() const { return prepare_ms_; }
+  bool estimated_normals() const { return estimated_normals_; }
+
+ private:
+  PlanningScene(PointCloud cloud, PointCloud region, ScenePyramid pyramid,
+                SceneCollisionChecker obstacles)
+      : cloud_(std::move(cloud)),
+        region_(std::move(region)),
+        pyramid_(std::move(pyramid)),
+        obstacles_(std::move(obstacles)) {}
+  PointCloud cloud_;
+  PointCloud region_;
+  PointCloud seed_region_;
+  std::optional<PlaneFit> support_plane_;
+  std::optional<AlignedBox> roi_;
+  ScenePyramid pyramid_;
+  SceneCollisionChecker obstacles_;
+  int input_points_ = 0;
+  double prepare_ms_ = 0.0;
+  bool estimated_normals_ = false;
+};
+
+}  // namespace fitgrasp

@@ -1,0 +1,84 @@
+#include "core/fitting/free_rotation.h"
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tests/testing/synthetic.h"
+
+namespace fitgrasp {
+namespace {
+
+using testing::Pose;
+
+constexpr double kAxisTolerance = 0.02;  // |sin| of the angle to the expected axis.
+
+// Level-0 pairs of `gripper` at X_CG and width on `scene`.
+Correspondences PairsAt(const GripperModel& gripper, const ScenePyramid& scene,
+                        const Eigen::Isometry3d& X_CG, double width) {
+  const Eigen::Matrix3Xd p =
+      (X_CG.linear() * gripper.ContactPointsAtWidth(0, width)).colwise() + X_CG.translation();
+  return MatchCorrespondences(p, X_CG.linear() * gripper.contact_samples(0).n_G,
+                              gripper.contact_samples(0).side, scene.level(0));
+}
+
+TEST(FreeRotationTest, GrooveOnACylinderTurnsFreelyAboutTheCylinderAxis) {
+  const Eigen::Isometry3d X_CO = Pose({0.01, 0.02, 0.5}, {0.3, 0.2, -0.1});
+  const ScenePyramid scene =
+      *ScenePyramid::Build(testing::SampleMesh(testing::CylinderAlongX(0.010, 0.08), 0.001, X_CO));
+
+  const auto free = FindFreeRotation(PairsAt(testing::DefaultGripper(), scene, X_CO, 0.020));
+
+  ASSERT_TRUE(free.has_value());
+  const Eigen::Vector3d axis_C = X_CO.linear().col(0);
+  EXPECT_LT(free->axis.cross(axis_C).norm(), kAxisTolerance);
+  const Eigen::Vector3d offset = free->point - X_CO.translation();
+  EXPECT_LT((offset - offset.dot(axis_C) * axis_C).norm(), 5e-4);  // On the axis line.
+}
+
+TEST(FreeRotationTest, FlatPadsOnASlabTurnFreelyAboutTheSlabNormal) {
+  const GripperModel pads = testing::FlatPadGripper(0.010, 0.030, 0.020);
+  const ScenePyramid scene = *ScenePyramid::Build(testing::SlabFaces(0.020, 0.06, 0.001));
+
+  const auto free = FindFreeRotation(PairsAt(pads, scene, Eigen::Isometry3d::Identity(), 0.020));
+
+  ASSERT_TRUE(free.has_value());
+  EXPECT_LT(free->axis.cross(Eigen::Vector3d::UnitY()).norm(), kAxisTolerance);
+}
+
+TEST(FreeRotationTest, PairsWithNormalsInAllDirectionsHaveNoFreeRotation) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  Correspondences c;
+  c.p.resize(3, 200);
+  c.n_q.resize(3, 200);
+  for (int i = 0; i < 200; ++i) {
+    c.p.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    c.n_q.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+  }
+  c.q = c.p;
+  c.n_f = -c.n_q;
+
+  EXPECT_FALSE(FindFreeRotation(c).has_value());
+}
+
+TEST(FreeRotationTest, AlignmentTurnsATiltedCylinderFitUpright) {
+  const Eigen::Isometry3d X_CO =
+      Pose({0.0, 0.0, 0.49}, {0, 0, 0});  // Shaft along x, below the camera.
+  const ScenePyramid scene =
+      *ScenePyramid::Build(testing::SampleMesh(testing::CylinderAlongX(0.010, 0.08), 0.001, X_CO));
+  const auto tilted = RunIsf(testing::DefaultGripper(), scene, X_CO * Pose({}, {0.4, 0, 0}), 0.02);
+  ASSERT_TRUE(tilted.ok() && tilted->ok());
+  ASSERT_LT(tilted->X_CG.linear().col(2).z(), std::cos(10.0 * M_PI / 180.0));  // Still tilted.
+
+  const auto aligned =
+      AlignFreeRotation(testing::DefaultGripper(), scene, *tilted, Eigen::Vector3d::UnitZ());
+
+  ASSERT_TRUE(aligned.ok()) << aligned.status();
+  EXPECT_GT(aligned->X_CG.linear().col(2).z(), std::cos(2.0 * M_PI / 180.0));
+  EXPECT_LE(aligned->fit_error, 1.5 * tilted->fit_error);
+  EXPECT_NEAR(aligned->width, tilted->width, 1e-4);
+}
+
+}  // namespace
+}  // namespace fitgrasp

@@ -1,0 +1,2 @@
+fitgrasp_add_test(grasp_planner_test DEPS fitgrasp_planning)
+fitgrasp_add_test(grasp_collision_checker_test DEPS fitgrasp_planning)

@@ -1,0 +1,84 @@
+#include "core/planning/grasp_collision_checker.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/testing/synthetic.h"
+
+namespace fitgrasp {
+namespace {
+
+using testing::DefaultGripper;
+using testing::Pose;
+
+const GripperCollisionVolume& Volume() {
+  static const GripperCollisionVolume* volume =
+      new GripperCollisionVolume(*GripperCollisionVolume::Create(DefaultGripper()));
+  return *volume;
+}
+
+// The gripper at a known pose in C; obstacle points are given in G and mapped to C.
+const Eigen::Isometry3d kX_CG = Pose({0.1, -0.05, 0.5}, {0.2, -0.1, 0.3});
+
+CollisionVerdict CheckPointsInG(const std::vector<Eigen::Vector3d>& points_G, double width) {
+  Eigen::Matrix3Xd points_C(3, static_cast<Eigen::Index>(points_G.size()));
+  for (size_t i = 0; i < points_G.size(); ++i)
+    points_C.col(static_cast<Eigen::Index>(i)) = kX_CG * points_G[i];
+  return SceneCollisionChecker(points_C).Check(Volume(), kX_CG, width);
+}
+
+TEST(GraspCollisionCheckerTest, PointsBetweenTheFingersAreFree) {
+  // The grasped part: points on a 20 mm circle about the groove axis (x), and its centre line.
+  std::vector<Eigen::Vector3d> part;
+  for (int i = 0; i < 36; ++i) {
+    const double a = i * M_PI / 18.0;
+    part.emplace_back(0.005, 0.010 * std::cos(a), 0.010 * std::sin(a));
+  }
+  part.emplace_back(0.0, 0.0, 0.0);
+
+  EXPECT_TRUE(CheckPointsInG(part, 0.020).collision_free);
+}
+
+TEST(GraspCollisionCheckerTest, PointInsideThePalmCollidesAtTheGrasp) {
+  const CollisionVerdict v = CheckPointsInG({{0.0, 0.0, -0.060}}, 0.020);
+
+  EXPECT_FALSE(v.collision_free);
+  EXPECT_EQ(v.part, "palm:body");
+  EXPECT_EQ(v.phase, "grasp");
+}
+
+TEST(GraspCollisionCheckerTest, PointInsideAFingerCollidesUnlessAtTheContactFace) {
+  // Groove bottom of the +y finger at y = 10 mm; its body extends to y = 16 mm.
+  const CollisionVerdict deep = CheckPointsInG({{0.0, 0.013, 0.0}}, 0.020);
+  const CollisionVerdict touching = CheckPointsInG({{0.0, 0.0105, 0.0}}, 0.020);
+
+  EXPECT_FALSE(deep.collision_free);
+  EXPECT_EQ(deep.part, "finger:right");
+  EXPECT_TRUE(touching.collision_free);  // 0.5 mm into the groove: within the 1 mm allowance.
+}
+
+TEST(GraspCollisionCheckerTest, PointAboveTheGripperCollidesOnTheApproach) {
+  // 50 mm behind the palm along −z_G: hit only by the gripper coming in.
+  const CollisionVerdict v = CheckPointsInG({{0.0, 0.0, -0.16}}, 0.020);
+
+  EXPECT_FALSE(v.collision_free);
+  EXPECT_EQ(v.phase, "approach");
+}
+
+TEST(GraspCollisionCheckerTest, NeighbourInTheClosingPathCollides) {
+  // Just inside where the +y finger passes while closing from 30 mm to the fitted 20 mm.
+  const CollisionVerdict v = CheckPointsInG({{0.0, 0.0125, 0.005}}, 0.020);
+  const CollisionVerdict open = CheckPointsInG({{0.0, 0.0125, 0.005}}, 0.030);
+
+  EXPECT_FALSE(v.collision_free);
+  EXPECT_FALSE(open.collision_free);
+}
+
+TEST(GraspCollisionCheckerTest, WiderJawMovesTheFingersOut) {
+  const Eigen::Vector3d p(0.0, 0.017, 0.0);  // Beside the +y finger's back at width 20 mm.
+
+  EXPECT_TRUE(CheckPointsInG({p}, 0.010).collision_free);
+  EXPECT_FALSE(CheckPointsInG({p}, 0.030).collision_free);
+}
+
+}  // namespace
+}  // namespace fitgrasp

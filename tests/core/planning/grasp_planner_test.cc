@@ -1,0 +1,126 @@
+#include "core/planning/grasp_planner.h"
+
+#include <atomic>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/testing/synthetic.h"
+
+namespace fitgrasp {
+namespace {
+
+using testing::DefaultGripper;
+
+const GripperCollisionVolume& DefaultVolume() {
+  static const GripperCollisionVolume* volume =
+      new GripperCollisionVolume(*GripperCollisionVolume::Create(DefaultGripper()));
+  return *volume;
+}
+
+PlanRequest ShaftRequest(uint64_t seed = 7) {
+  PlanRequest request;
+  request.cloud = testing::ShaftOnTable();
+  request.seed = seed;
+  request.options.max_grasps = 5;
+  request.options.max_isf_runs = 120;
+  request.options.time_budget_s = 30.0;
+  return request;
+}
+
+TEST(GraspPlannerTest, FindsCollisionFreeGraspsOnAShaftLyingOnATable) {
+  const GraspPlanner planner;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), ShaftRequest());
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  ASSERT_GE(result->grasps.size(), 1u) << result->no_grasp_reason;
+  for (const GraspCandidate& g : result->grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.width, 0.020, 0.001);
+    EXPECT_NEAR(g.X_CG.translation().z(), 0.49, 0.002);     // On the shaft's axis.
+    EXPECT_GT(std::abs(g.X_CG.linear().col(0).x()), 0.99);  // Grooves along the shaft.
+  }
+}
+
+TEST(GraspPlannerTest, SameSeedGivesTheSameGraspsWithOrWithoutAPool) {
+  ThreadPool pool(2);
+  const GraspPlanner pooled(&pool);
+  const GraspPlanner inline_planner;
+
+  const auto a = pooled.Plan(DefaultGripper(), DefaultVolume(), ShaftRequest(3));
+  const auto b = inline_planner.Plan(DefaultGripper(), DefaultVolume(), ShaftRequest(3));
+
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a->grasps.size(), b->grasps.size());
+  ASSERT_GE(a->grasps.size(), 1u);
+  for (size_t i = 0; i < a->grasps.size(); ++i) {
+    EXPECT_TRUE(a->grasps[i].X_CG.isApprox(b->grasps[i].X_CG, 1e-12)) << "grasp " << i;
+    EXPECT_EQ(a->grasps[i].seed_index, b->grasps[i].seed_index);
+  }
+  EXPECT_EQ(a->isf_runs, b->isf_runs);
+}
+
+TEST(GraspPlannerTest, StopsAtTheDeadline) {
+  const GraspPlanner planner;
+  PlanControl control;
+  control.deadline = control.start;  // Already passed when planning begins.
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), ShaftRequest(), {}, control);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(result->stop_reason, "deadline");
+  EXPECT_EQ(result->isf_runs, 0);
+}
+
+TEST(GraspPlannerTest, CancelStopsBeforeTheNextBatch) {
+  const GraspPlanner planner;
+  std::atomic<bool> cancel{false};
+  PlanControl control;
+  control.cancel = &cancel;
+  int streamed = 0;
+
+  const auto result = planner.Plan(
+      DefaultGripper(), DefaultVolume(), ShaftRequest(),
+      [&](const GraspCandidate&) {
+        ++streamed;
+        cancel = true;
+      },
+      control);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_EQ(result->stop_reason, "cancelled");
+  EXPECT_EQ(streamed, static_cast<int>(result->grasps.size()));
+  EXPECT_LE(result->isf_runs, ShaftRequest().options.batch_size * 8);
+}
+
+TEST(GraspPlannerTest, ATableAloneGivesNoGraspAndSaysWhy) {
+  const GraspPlanner planner;
+  PlanRequest request = ShaftRequest();
+  request.cloud = testing::TableOnly();
+  request.options.max_isf_runs = 40;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_TRUE(result->grasps.empty());
+  EXPECT_THAT(result->no_grasp_reason, ::testing::HasSubstr("no grasp found in 40 ISF runs"));
+}
+
+TEST(GraspPlannerTest, BadInputIsAnErrorNamingIt) {
+  const GraspPlanner planner;
+  PlanRequest empty_roi = ShaftRequest();
+  empty_roi.roi_C = AlignedBox{{1.0, 1.0, 1.0}, {1.1, 1.1, 1.1}};
+  PlanRequest bad_options = ShaftRequest();
+  bad_options.options.max_grasps = 0;
+
+  const auto roi = planner.Plan(DefaultGripper(), DefaultVolume(), empty_roi);
+  const auto options = planner.Plan(DefaultGripper(), DefaultVolume(), bad_options);
+
+  EXPECT_EQ(roi.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(roi.status().message()), ::testing::HasSubstr("region of interest"));
+  EXPECT_THAT(std::string(options.status().message()), ::testing::HasSubstr("max_grasps"));
+}
+
+}  // namespace
+}  // namespace fitgrasp
