@@ -22,7 +22,7 @@ struct CloudFusionOptions {
   int normal_neighbors = 16;
   /// Edge of the voxel grid that thins the fused cloud where the views overlap, metres (>= 0;
   /// 0 keeps every point). Thinning keeps real points with their normals and labels.
-  double voxel = 0.001;
+  double voxel = 0.0015;
   int threads = 2;  ///< Threads for normal estimation (>= 1).
   /// When set, only points inside this world-frame box are kept (a robot cell crops its cloud to
   /// the bin); cropping and thinning happen per camera before its normals are estimated.

@@ -7,6 +7,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -24,9 +25,17 @@ namespace {
 
 using Bvh = fcl::BVHModel<fcl::OBBRSSd>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Probe steps (metres) tried when conservative advancement alone would crawl: each is far below
-// the thinnest wall of any part (2 mm), so a probe cannot jump through a body.
-constexpr double kProbeSteps[] = {5e-4, 2.5e-4, 1.25e-4};
+// Probe steps (metres), tried largest first when conservative advancement alone would crawl
+// (a part sliding past a neighbour's side). Two bodies can only pass through each other in one
+// step longer than their two thicknesses together; the thinnest library part is 2 mm thick, so
+// 3 mm probes cannot tunnel.
+constexpr double kProbeSteps[] = {3e-3, 1.5e-3, 7.5e-4, 3.75e-4, 1.875e-4};
+// Conservative steps shorter than this count as crawling: probes take over.
+constexpr double kCrawlStep = 1e-3;
+// FCL may return up to (1 + e) times the true distance when it prunes bounding-volume pairs with
+// relative error e; dividing by (1 + e) gives a guaranteed lower bound, which keeps every step
+// conservative while the queries get cheaper.
+constexpr double kDistanceRelativeError = 0.25;
 
 struct Body {
   Eigen::Matrix3Xd vertices;  // O.
@@ -90,6 +99,9 @@ struct DistanceData {
 bool DistanceCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
                       double& dist) {
   auto* d = static_cast<DistanceData*>(data);
+  dist = d->min_distance;
+  // Bounding boxes farther apart than the best distance so far cannot improve it.
+  if (o1->getAABB().distance(o2->getAABB()) >= d->min_distance) return false;
   fcl::DistanceResultd result;
   fcl::distance(o1, o2, d->request, result);
   ++d->queries;
@@ -169,21 +181,25 @@ class Placer {
     return xy.row(0).cwiseAbs().maxCoeff() <= half_x_ && xy.row(1).cwiseAbs().maxCoeff() <= half_y_;
   }
 
-  // Distance from `body` at X to the nearest placed part (inf when none); <= 0 in collision.
-  double PartGap(const Body& body, const Eigen::Isometry3d& X) {
-    if (placed_.empty()) return kInf;
+  // A lower bound on the distance from `body` at X to the nearest placed part (inf when none);
+  // <= 0 in collision.
+  // Distances beyond `cap` are reported as `cap` (no need to know them exactly).
+  double PartGap(const Body& body, const Eigen::Isometry3d& X, double cap) {
+    if (placed_.empty()) return cap;
     fcl::CollisionObjectd probe(body.bvh, X);
     probe.computeAABB();
     DistanceData data;
+    data.min_distance = cap * (1.0 + kDistanceRelativeError);
+    data.request.rel_err = kDistanceRelativeError;
     manager_.distance(&probe, &data, DistanceCallback);
     queries_ += data.queries;
-    return data.min_distance;
+    return data.min_distance / (1.0 + kDistanceRelativeError);
   }
 
   double Gap(const Body& body, const Eigen::Isometry3d& X) {
     const double floor = FloorGap(body, X);
     if (floor < options_.contact_gap) return floor;
-    return std::min(floor, PartGap(body, X));
+    return std::min(floor, PartGap(body, X, floor));
   }
 
   // Lowers X straight down until the part rests `contact_gap` above something. Returns false when
@@ -193,13 +209,22 @@ class Placer {
     double gap = Gap(body, *X);
     if (gap < g) return false;
     for (int i = 0; i < 400; ++i) {
-      if (gap - g >= kProbeSteps[0]) {
+      // Conservative advancement: no point of the part moves farther than the gap.
+      if (gap - g >= kCrawlStep) {
         X->translation().z() -= gap - g;
         gap = Gap(body, *X);
         continue;
       }
+      const double floor = FloorGap(body, *X);
+      if (floor < 2.0 * g) return true;  // Resting on the floor.
+      if (gap - g >= kProbeSteps[std::size(kProbeSteps) - 1]) {
+        X->translation().z() -= gap - g;  // Close the last bit conservatively.
+        gap = Gap(body, *X);
+      }
+      // Touching a part, but maybe only at its side: probe straight down.
       bool moved = false;
-      for (double step : kProbeSteps) {
+      for (const double step : kProbeSteps) {
+        if (step > floor - g) continue;
         Eigen::Isometry3d lower = *X;
         lower.translation().z() -= step;
         const double lower_gap = Gap(body, lower);

@@ -21,7 +21,7 @@ struct PlacementOptions {
   double contact_gap = 1e-4;
   /// Quasi-static settling proposals per part after it lands (>= 0): small tilts, turns and shifts
   /// that are kept when they lower the part's centre of mass without collision.
-  int settle_iterations = 32;
+  int settle_iterations = 24;
   double settle_angle = 0.15;   ///< Standard deviation of a settling tilt, rad (> 0).
   double settle_shift = 0.003;  ///< Standard deviation of a settling shift, metres (>= 0).
   /// Drop positions tried per part before giving up (>= 1). A try fails when the part would come to
