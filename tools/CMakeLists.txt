@@ -9,3 +9,6 @@ target_link_libraries(fitgrasp PRIVATE fitgrasp_planning fitgrasp_fitting fitgra
 add_executable(fitgrasp-sim fitgrasp_sim.cc)
 target_link_libraries(fitgrasp-sim PRIVATE fitgrasp_sim fitgrasp_warnings CLI11::CLI11
   nlohmann_json::nlohmann_json)
+add_executable(fitgrasp-eval fitgrasp_eval.cc)
+target_link_libraries(fitgrasp-eval PRIVATE fitgrasp_evaluation fitgrasp_common fitgrasp_warnings
+  CLI11::CLI11)

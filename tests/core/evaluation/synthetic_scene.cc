@@ -1,0 +1,130 @@
+#include "tests/core/evaluation/synthetic_scene.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "absl/strings/str_format.h"
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "core/common/status_macros.h"
+#include "core/geometry/mesh_io.h"
+#include "core/geometry/mesh_primitives.h"
+#include "core/sim/bin_model.h"
+#include "tests/testing/synthetic.h"
+
+namespace fitgrasp::testing {
+namespace {
+
+constexpr double kCameraHeight = 0.7;  // m above the bin floor.
+
+Eigen::Isometry3d CameraPose() {
+  Eigen::Isometry3d X_WC = Eigen::Isometry3d::Identity();
+  X_WC.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X_WC.translation() = Eigen::Vector3d(0.0, 0.0, kCameraHeight);
+  return X_WC;
+}
+
+void Demand(const absl::Status& status) {
+  if (!status.ok()) {
+    std::fprintf(stderr, "synthetic scene: %s\n", std::string(status.message()).c_str());
+    std::abort();
+  }
+}
+
+}  // namespace
+
+std::filesystem::path FreshTempDir(const std::string& name) {
+  const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test =
+      info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "none";
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / ("fitgrasp_eval_" + test) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+SceneDescription SyntheticDescription(const std::vector<SyntheticObject>& objects, bool bin_mesh) {
+  SceneDescription d;
+  d.generator = "tests/core/evaluation/synthetic_scene";
+  d.bin.mesh = bin_mesh ? "bin.stl" : "";
+  for (size_t i = 0; i < objects.size(); ++i) {
+    SceneObject o;
+    o.id = static_cast<int>(i) + 1;
+    o.name = objects[i].name;
+    o.category = "test";
+    o.mesh = absl::StrFormat("meshes/%s.stl", objects[i].name);
+    o.X_WO = objects[i].X_WO;
+    d.objects.push_back(o);
+  }
+  for (int c = 0; c < 2; ++c) {
+    CameraDescription camera;
+    camera.name = absl::StrFormat("camera_%d", c);
+    camera.X_WC = CameraPose();
+    camera.X_WC.translation().x() = 0.1 * c;
+    camera.depth_png = absl::StrFormat("depth_%d.png", c);
+    d.cameras.push_back(camera);
+  }
+  d.cloud = "cloud.pcd";
+  return d;
+}
+
+void WriteSyntheticScene(const std::filesystem::path& folder,
+                         const std::vector<SyntheticObject>& objects, bool bin_mesh) {
+  const SceneDescription d = SyntheticDescription(objects, bin_mesh);
+  std::filesystem::create_directories(folder / "meshes");
+  for (size_t i = 0; i < objects.size(); ++i) {
+    Demand(SaveMeshStl((folder / d.objects[i].mesh).string(), objects[i].mesh_O));
+  }
+  if (bin_mesh) {
+    Demand(ValidateBin(d.bin));
+    Demand(SaveMeshStl((folder / "bin.stl").string(), MakeBinMesh(d.bin)));
+  }
+  for (const CameraDescription& camera : d.cameras) {
+    const cv::Mat depth(camera.height, camera.width, CV_16UC1,
+                        cv::Scalar(kCameraHeight / camera.depth_scale));
+    FITGRASP_DEMAND(cv::imwrite((folder / camera.depth_png).string(), depth));
+  }
+  Demand(SaveSceneDescription(d, (folder / "scene.json").string()));
+}
+
+SyntheticObject BoxObject(const std::string& name, const Eigen::Vector3d& size,
+                          const Eigen::Vector3d& centre) {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = centre;
+  return {name, MakeBoxMesh(size), X_WO};
+}
+
+SyntheticObject CylinderObject(const std::string& name, double radius, double length,
+                               const Eigen::Vector3d& centre) {
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+  X_WO.translation() = centre;
+  return {name, CylinderAlongX(radius, length, 96), X_WO};
+}
+
+Eigen::Isometry3d TopDownGrasp(const Eigen::Vector3d& p_WG) { return TiltedGrasp(p_WG, 0.0); }
+
+Eigen::Isometry3d TiltedGrasp(const Eigen::Vector3d& p_WG, double angle) {
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();
+  X_WG.linear().col(0) = Eigen::Vector3d::UnitX();
+  X_WG.linear().col(1) = Eigen::Vector3d(0.0, -c, s);
+  X_WG.linear().col(2) = Eigen::Vector3d(0.0, -s, -c);
+  X_WG.translation() = p_WG;
+  return X_WG;
+}
+
+std::string GraspLine(const SceneDescription& scene, const Eigen::Isometry3d& X_WG, double width) {
+  const Eigen::Isometry3d X_CG = scene.CloudCamera()->X_WC.inverse() * X_WG;
+  const Eigen::Quaterniond q(X_CG.linear());
+  const Eigen::Vector3d p = X_CG.translation();
+  return absl::StrFormat(
+      R"({"position": [%.9f, %.9f, %.9f], "quaternion_wxyz": [%.9f, %.9f, %.9f, %.9f], )"
+      R"("width": %.9f, "fit_error": 0.0001, "collision_free": true, "score": 1.0})",
+      p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), width);
+}
+
+}  // namespace fitgrasp::testing
