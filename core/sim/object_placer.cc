@@ -130,7 +130,9 @@ class Placer {
       fits_somewhere = true;
       Eigen::Isometry3d X = *start;
       if (!Descend(body, &X)) continue;
-      Settle(body, &X);
+      // Landed on the floor in its resting orientation: its support face lies flat, it is at
+      // rest already. Anything else (on other parts, tilted) settles.
+      if (FloorGap(body, X) >= 2.0 * options_.contact_gap) Settle(body, &X);
       if ((X * body.com_O).z() > rim_) continue;  // Would rest above the rim: try elsewhere.
       Add(body, X);
       return X;
@@ -246,7 +248,7 @@ class Placer {
     std::normal_distribution<double> normal;
     double angle_sigma = options_.settle_angle, shift_sigma = options_.settle_shift;
     double com_z = (*X * body.com_O).z();
-    int rejected = 0;
+    int rejected = 0, shrinks = 0;
     for (int i = 0; i < options_.settle_iterations; ++i) {
       const Eigen::Vector3d axis =
           Eigen::Vector3d(normal(rng_), normal(rng_), 0.5 * normal(rng_)).normalized();
@@ -268,9 +270,11 @@ class Placer {
         }
       }
       rejected = accepted ? 0 : rejected + 1;
-      if (rejected >= 6) {
-        angle_sigma *= 0.6;
-        shift_sigma *= 0.6;
+      shrinks = accepted ? 0 : shrinks;
+      if (rejected >= 5) {
+        if (++shrinks > 2) break;  // Nothing lowers it even with small steps: at rest.
+        angle_sigma *= 0.5;
+        shift_sigma *= 0.5;
         rejected = 0;
       }
     }

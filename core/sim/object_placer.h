@@ -19,8 +19,9 @@ struct PlacementOptions {
   /// Gap left between resting bodies, metres (> 0, <= 1 mm): parts end this close to their
   /// supports, never closer, so no two bodies interpenetrate.
   double contact_gap = 1e-4;
-  /// Quasi-static settling proposals per part after it lands (>= 0): small tilts, turns and shifts
-  /// that are kept when they lower the part's centre of mass without collision.
+  /// Most quasi-static settling proposals per part after it lands (>= 0): small tilts, turns and
+  /// shifts kept when they lower the part's centre of mass without collision; settling stops
+  /// early once even halved steps find nothing lower.
   int settle_iterations = 24;
   double settle_angle = 0.15;   ///< Standard deviation of a settling tilt, rad (> 0).
   double settle_shift = 0.003;  ///< Standard deviation of a settling shift, metres (>= 0).
@@ -45,7 +46,8 @@ struct PlacementResult {
 /// (quasi-static tipping from a random orientation), turned by a random yaw, above the pile at a
 /// random spot inside the walls; it falls straight down by conservative advancement on FCL
 /// distances (so it cannot tunnel through anything) to `contact_gap` above the floor or the parts
-/// below, then tilts and slides while that lowers its centre of mass. Parts stay inside the inner
+/// below; unless it landed flat on the floor, it then tilts and slides while that lowers its
+/// centre of mass. Parts stay inside the inner
 /// walls and never interpenetrate. Deterministic for a given seed.
 /// Errors (kInvalidArgument): bad options or bin, an empty mesh, a part whose footprint does not
 /// fit the inner floor in any orientation tried ("bin smaller than the part"), or a bin too small
