@@ -184,6 +184,9 @@ int main(int argc, char** argv) {
   app.add_option("--contact-tolerance", o.contact_tolerance,
                  "A contact sample this close to an object touches it, m")
       ->capture_default_str();
+  app.add_option("--contact-band", o.contact_band,
+                 "Force closure uses each finger's samples within this of its closest one, m")
+      ->capture_default_str();
   app.add_option("--min-epsilon", o.min_epsilon, "Force-closure margin (Ferrari-Canny epsilon)")
       ->capture_default_str();
   try {

@@ -39,6 +39,7 @@ std::string VerdictJsonLine(const SceneEvaluation& evaluation, int index) {
                   {"success", v.success},
                   {"reason", v.reason},
                   {"width", v.width},
+                  {"approach_width", v.approach_width},
                   {"position_W", {p.x(), p.y(), p.z()}},
                   {"quaternion_wxyz_W", {q.w(), q.x(), q.y(), q.z()}},
                   {"width_in_range", v.width_in_range},

@@ -172,8 +172,7 @@ std::vector<CollisionHit> GraspEvaluator::Impl::Hits(const GroundTruthScene& sce
 void GraspEvaluator::Impl::CheckApproach(const GroundTruthScene& scene,
                                          GraspVerdict* verdict) const {
   const double allowance = 2.0 * gripper.spec().contact_allowance;
-  const double open = std::max(
-      verdict->width, std::min(verdict->width + options.approach_opening, gripper.max_width()));
+  const double open = verdict->approach_width;
   const double step = options.sweep_step;
   const int approach_steps = static_cast<int>(std::ceil(options.approach_distance / step));
   for (int k = 1; k <= approach_steps; ++k) {
@@ -344,14 +343,15 @@ const GraspEvaluationOptions& GraspEvaluator::options() const { return impl_->op
 
 absl::StatusOr<GraspVerdict> GraspEvaluator::Evaluate(const GroundTruthScene& scene,
                                                       const PlannedGrasp& grasp) const {
-  return EvaluateInWorld(scene, scene.X_WC() * grasp.X_CG, grasp.width);
+  return EvaluateInWorld(scene, scene.X_WC() * grasp.X_CG, grasp.width, grasp.pregrasp_width);
 }
 
-absl::StatusOr<GraspVerdict> GraspEvaluator::EvaluateInWorld(const GroundTruthScene& scene,
-                                                             const Eigen::Isometry3d& X_WG,
-                                                             double width) const {
+absl::StatusOr<GraspVerdict> GraspEvaluator::EvaluateInWorld(
+    const GroundTruthScene& scene, const Eigen::Isometry3d& X_WG, double width,
+    std::optional<double> pregrasp_width) const {
   const auto start = std::chrono::steady_clock::now();
-  if (!X_WG.matrix().allFinite() || !std::isfinite(width) || !(width > 0.0)) {
+  if (!X_WG.matrix().allFinite() || !std::isfinite(width) || !(width > 0.0) ||
+      (pregrasp_width.has_value() && !std::isfinite(*pregrasp_width))) {
     return absl::InvalidArgumentError(
         absl::StrCat("grasp pose must be finite and width > 0, got width ", width));
   }
@@ -361,6 +361,9 @@ absl::StatusOr<GraspVerdict> GraspEvaluator::EvaluateInWorld(const GroundTruthSc
   v.width = width;
   v.width_in_range =
       width >= m.gripper.min_width() - kWidthSlack && width <= m.gripper.max_width() + kWidthSlack;
+  v.approach_width = std::max(
+      width,
+      std::min(pregrasp_width.value_or(width + m.options.approach_opening), m.gripper.max_width()));
   // (a) The contact faces may sink up to contact_allowance: check the fingers retreated by it
   // (jaw width + 2·allowance); the palm and wrist do not depend on the width.
   v.hits = m.Hits(scene, X_WG, width + 2.0 * m.gripper.spec().contact_allowance, kAllGripperParts,

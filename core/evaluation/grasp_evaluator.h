@@ -4,6 +4,7 @@
 #include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,9 +42,10 @@ struct GraspEvaluationOptions {
   double contact_tolerance = 0.001;
   /// Force closure uses the samples of each finger that would touch first when the jaw
   /// squeezes: within this band (m, >= 0) of that finger's closest sample (or of the surface,
-  /// where the finger penetrates). The default models rigid parts with a 20 µm tolerance; a
-  /// wider band models compliant pads (contact spreads, friction holds at steeper normals).
-  double contact_band = 0.00002;
+  /// where the finger penetrates). It stands for the part seating itself and the pads' give
+  /// under the grip: 0.1 mm lets a slightly tilted fit settle into line contact, while a rod in
+  /// a wider groove still touches along a strip only (±10° of arc for 12 mm in 20 mm).
+  double contact_band = 0.0001;
   /// Spacing of the samples on the fingers' contact faces (m, > 0): the resolution of the
   /// contact area.
   double contact_sample_spacing = 0.0005;
@@ -88,6 +90,7 @@ struct GraspVerdict {
   std::string reason;
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();  ///< The grasp in the world.
   double width = 0.0;                                      ///< Planned jaw width, m.
+  double approach_width = 0.0;  ///< Jaw opening the approach was checked at, m.
   bool width_in_range = true;
   bool collision_free = true;  ///< At the grasp pose.
   bool approach_free = true;   ///< Approach and closing sweeps (true when not checked).
@@ -128,14 +131,18 @@ class GraspEvaluator {
   GraspEvaluator(const GraspEvaluator&) = delete;
   GraspEvaluator& operator=(const GraspEvaluator&) = delete;
 
-  /// The verdict on `grasp` (pose X_CG in the scene's cloud camera frame C).
-  /// Errors: kInvalidArgument for a non-finite pose or width; kInternal if qhull fails.
+  /// The verdict on `grasp` (pose X_CG in the scene's cloud camera frame C; its
+  /// pregrasp_width, if any, is the approach opening). Errors: kInvalidArgument for a
+  /// non-finite pose or width; kInternal if qhull fails.
   absl::StatusOr<GraspVerdict> Evaluate(const GroundTruthScene& scene,
                                         const PlannedGrasp& grasp) const;
 
-  /// The verdict on a grasp given directly in the world frame W.
-  absl::StatusOr<GraspVerdict> EvaluateInWorld(const GroundTruthScene& scene,
-                                               const Eigen::Isometry3d& X_WG, double width) const;
+  /// The verdict on a grasp given directly in the world frame W. `pregrasp_width` (m) is the
+  /// jaw opening during the approach; nullopt = width + options().approach_opening. Either is
+  /// clamped to [width, the gripper's max width].
+  absl::StatusOr<GraspVerdict> EvaluateInWorld(
+      const GroundTruthScene& scene, const Eigen::Isometry3d& X_WG, double width,
+      std::optional<double> pregrasp_width = std::nullopt) const;
 
   const GraspEvaluationOptions& options() const;
 

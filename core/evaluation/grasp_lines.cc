@@ -81,6 +81,13 @@ absl::StatusOr<PlannedGrasp> ParseGrasp(const json& object, const LineReader& r)
   if (!width.ok()) return width.status();
   if (!(*width > 0.0)) return r.Error(absl::StrCat("field 'width' must be > 0 m, got ", *width));
   g.width = *width;
+  absl::StatusOr<std::optional<double>> pregrasp = r.OptionalNumber(object, "pregrasp_width");
+  if (!pregrasp.ok()) return pregrasp.status();
+  if (pregrasp->has_value() && !(**pregrasp >= g.width)) {
+    return r.Error(absl::StrCat("field 'pregrasp_width' (", **pregrasp, " m) must be >= width (",
+                                g.width, " m)"));
+  }
+  g.pregrasp_width = *pregrasp;
   absl::StatusOr<std::optional<double>> fit_error = r.OptionalNumber(object, "fit_error");
   if (!fit_error.ok()) return fit_error.status();
   g.fit_error = *fit_error;

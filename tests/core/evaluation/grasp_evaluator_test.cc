@@ -20,10 +20,12 @@ using ::testing::Field;
 using ::testing::StartsWith;
 using testing::TopDownGrasp;
 
-constexpr double kGrooveRadius = 0.010;  // The default gripper's fingertip grooves.
-// One groove: a 2·45.57° arc of radius 10 mm, 20 mm long.
-const double kGrooveArea = 2.0 * std::acos(0.7) * kGrooveRadius * 0.020;
+constexpr double kGrooveRadius = 0.010;  // Both grippers' fingertip grooves.
 constexpr double kAreaTolerance = 0.05;  // Relative.
+
+// Most tests use a fixed test gripper (its groove shape is spelled out in synthetic_scene.h) so
+// they do not move when grippers/default is redesigned.
+const GripperModel& TestGripper() { return testing::SymmetricGroovedGripper(); }
 
 // A 20 mm shaft along x lying on two blocks at its ends, a box beside it (+y), a tall box
 // further off (−y). Object ids: 1 shaft, 2/3 blocks, 4 side box, 5 tall box.
@@ -42,25 +44,40 @@ GroundTruthScene LoadScene(const std::vector<testing::SyntheticObject>& objects)
 }
 
 GraspVerdict Evaluate(const GroundTruthScene& scene, const Eigen::Isometry3d& X_WG, double width,
-                      const GraspEvaluationOptions& options = {}) {
-  const auto evaluator = GraspEvaluator::Create(DefaultGripper(), options);
+                      const GraspEvaluationOptions& options = {},
+                      const GripperModel& gripper = TestGripper()) {
+  const auto evaluator = GraspEvaluator::Create(gripper, options);
   const auto verdict = evaluator->EvaluateInWorld(scene, X_WG, width);
   EXPECT_TRUE(verdict.ok()) << verdict.status();
   return verdict.ok() ? *verdict : GraspVerdict{};
 }
 
-TEST(GraspEvaluatorTest, AcceptsTheGroovesOnTheShaft) {
+TEST(GraspEvaluatorTest, AcceptsTheDefaultGrippersGroovesOnTheShaft) {
   const GroundTruthScene scene = LoadScene(ShaftOnBlocks());
+  // By design a 20 mm cylinder on G's x axis fills both grooves at width 0.020.
+  const double groove_area = SurfaceArea(DefaultGripper().spec().fingers[0].contact);
 
-  const GraspVerdict v = Evaluate(scene, TopDownGrasp({-0.01, 0.0, 0.04}), 0.020);
+  const GraspVerdict v =
+      Evaluate(scene, TopDownGrasp({-0.01, 0.0, 0.04}), 0.020, {}, DefaultGripper());
 
   EXPECT_TRUE(v.success) << v.reason;
   EXPECT_EQ(v.reason, "ok");
   EXPECT_EQ(v.object, "object_1");
-  EXPECT_NEAR(v.contact_area[0], kGrooveArea, kAreaTolerance * kGrooveArea);
-  EXPECT_NEAR(v.contact_area[1], kGrooveArea, kAreaTolerance * kGrooveArea);
+  EXPECT_NEAR(v.contact_area[0], groove_area, kAreaTolerance * groove_area);
+  EXPECT_NEAR(v.contact_area[1], groove_area, kAreaTolerance * groove_area);
   EXPECT_LT(v.fit_error, 1e-4);
   EXPECT_GT(v.epsilon, 0.0);
+}
+
+TEST(GraspEvaluatorTest, TestGrippersGroovesCoverTheirWholeArcOnTheShaft) {
+  const GroundTruthScene scene = LoadScene(ShaftOnBlocks());
+  const double arc_area = 2.0 * std::acos(0.7) * kGrooveRadius * 0.020;  // ±45.57°, 20 mm.
+
+  const GraspVerdict v = Evaluate(scene, TopDownGrasp({-0.01, 0.0, 0.04}), 0.020);
+
+  EXPECT_TRUE(v.success) << v.reason;
+  EXPECT_NEAR(v.contact_area[0], arc_area, kAreaTolerance * arc_area);
+  EXPECT_NEAR(v.contact_area[1], arc_area, kAreaTolerance * arc_area);
 }
 
 TEST(GraspEvaluatorTest, RejectsThePalmThroughTheShaft) {
@@ -97,6 +114,18 @@ TEST(GraspEvaluatorTest, RejectsOneFingerOnTheTallBox) {
   EXPECT_TRUE(v.approach_free);
   EXPECT_EQ(v.finger_object[1], "object_5");
   EXPECT_EQ(v.finger_object[0], "");
+}
+
+TEST(GraspEvaluatorTest, GroovesCannotSlideOntoTheShaftUnopened) {
+  const GroundTruthScene scene = LoadScene(ShaftOnBlocks());
+
+  // The grooves wrap past the shaft's equator: approached at the final width, the lips hit it.
+  const GraspVerdict v =
+      Evaluate(scene, TopDownGrasp({-0.01, 0.0, 0.04}), 0.020, {.approach_opening = 0.0});
+
+  EXPECT_TRUE(v.collision_free);
+  EXPECT_EQ(v.reason, "approach_collision:finger:object_1");
+  EXPECT_DOUBLE_EQ(v.approach_width, 0.020);
 }
 
 TEST(GraspEvaluatorTest, RejectsAWidthOutsideTheStroke) {
@@ -180,7 +209,7 @@ TEST(GraspEvaluatorTest, PlannedGraspInTheCameraFrameMatchesTheWorldOne) {
   const auto grasps = ParseGraspLines(testing::GraspLine(scene.description(), X_WG, 0.02), "g");
   ASSERT_TRUE(grasps.ok()) << grasps.status();
 
-  const auto v = GraspEvaluator::Create(DefaultGripper())->Evaluate(scene, grasps->front());
+  const auto v = GraspEvaluator::Create(TestGripper())->Evaluate(scene, grasps->front());
 
   ASSERT_TRUE(v.ok()) << v.status();
   EXPECT_TRUE(v->success) << v->reason;
@@ -188,7 +217,7 @@ TEST(GraspEvaluatorTest, PlannedGraspInTheCameraFrameMatchesTheWorldOne) {
 }
 
 TEST(GraspEvaluatorTest, RejectsBadOptions) {
-  const auto evaluator = GraspEvaluator::Create(DefaultGripper(), {.sweep_step = 0.0});
+  const auto evaluator = GraspEvaluator::Create(TestGripper(), {.sweep_step = 0.0});
 
   EXPECT_EQ(evaluator.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(evaluator.status().message(), ::testing::HasSubstr("sweep_step"));

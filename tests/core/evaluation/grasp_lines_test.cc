@@ -77,6 +77,19 @@ TEST(GraspLinesTest, RejectsWrongArrayLengthAndNonObjects) {
   EXPECT_THAT(array.status().message(), HasSubstr("expected a JSON object per line"));
 }
 
+TEST(GraspLinesTest, ReadsThePregraspWidthAndRejectsOneBelowTheWidth) {
+  const auto good = ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
+                                    R"("width": 0.02, "pregrasp_width": 0.03})",
+                                    "g");
+  const auto bad = ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
+                                   R"("width": 0.02, "pregrasp_width": 0.01})",
+                                   "g");
+
+  ASSERT_TRUE(good.ok()) << good.status();
+  EXPECT_EQ(good->front().pregrasp_width, 0.03);
+  EXPECT_THAT(bad.status().message(), HasSubstr("field 'pregrasp_width' (0.01 m) must be >="));
+}
+
 TEST(GraspLinesTest, MissingFileIsNotFound) {
   const auto grasps = LoadGraspLines("/nonexistent/grasps.jsonl");
 

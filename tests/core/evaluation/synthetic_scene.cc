@@ -117,6 +117,60 @@ Eigen::Isometry3d TiltedGrasp(const Eigen::Vector3d& p_WG, double angle) {
   return X_WG;
 }
 
+const GripperModel& SymmetricGroovedGripper() {
+  static const GripperModel* const gripper = [] {
+    constexpr double kRadius = 0.010, kDepth = 0.003, kBack = 0.006, kHalfPad = 0.010;
+    constexpr double kTip = 0.010, kRoot = -0.045;
+    constexpr int kSegments = 24;
+    const double bottom = 0.010, inner = bottom - kDepth, back = bottom + kBack;
+    const double half_angle = std::acos(inner / kRadius);
+    // The +y finger in (y, z), counter-clockwise; its groove from the tip side to the palm side.
+    std::vector<Eigen::Vector2d> outline = {
+        {inner, kRoot}, {back, kRoot}, {back, kTip}, {inner, kTip}};
+    std::vector<Eigen::Vector2d> groove;
+    for (int i = 0; i <= kSegments; ++i) {
+      const double a = half_angle - 2.0 * half_angle * i / kSegments;
+      groove.emplace_back(kRadius * std::cos(a), kRadius * std::sin(a));
+      outline.push_back(groove.back());
+    }
+    GripperSpec spec;
+    spec.name = "symmetric_grooves";
+    spec.min_width = 0.010;
+    spec.max_width = 0.030;
+    spec.initial_width = spec.reference_width = 0.020;
+    for (int f = 0; f < 2; ++f) {
+      const double side = f == 0 ? -1.0 : 1.0;
+      std::vector<Eigen::Vector2d> o, g;
+      // Mirroring y reverses the orientation: walk the mirrored points backwards.
+      for (int k = static_cast<int>(outline.size()) - 1; k >= 0 && side < 0; --k) {
+        o.emplace_back(-outline[k].x(), outline[k].y());
+      }
+      for (int k = static_cast<int>(groove.size()) - 1; k >= 0 && side < 0; --k) {
+        g.emplace_back(-groove[k].x(), groove[k].y());
+      }
+      if (side > 0) {
+        o = outline;
+        g = groove;
+      }
+      const Eigen::Vector3d u = Eigen::Vector3d::UnitY(), v = Eigen::Vector3d::UnitZ();
+      absl::StatusOr<TriangleMesh> body = ExtrudePolygon(o, -kHalfPad, kHalfPad, u, v);
+      Demand(body.status());
+      spec.fingers[f] = {f == 0 ? "left" : "right", static_cast<int>(side), *body,
+                         ExtrudePolyline(g, -kHalfPad, kHalfPad, u, v)};
+    }
+    GripperBox palm{"body", {0.050, 0.070, 0.030}, Eigen::Isometry3d::Identity()};
+    palm.X_GB.translation() = Eigen::Vector3d(0, 0, -0.060);
+    spec.palm_boxes.push_back(palm);
+    GripperCylinder wrist{"adapter", 0.025, 0.040, Eigen::Isometry3d::Identity()};
+    wrist.X_GC.translation() = Eigen::Vector3d(0, 0, -0.095);
+    spec.wrist_cylinders.push_back(wrist);
+    absl::StatusOr<GripperModel> model = GripperModel::Create(std::move(spec));
+    Demand(model.status());
+    return new GripperModel(*std::move(model));
+  }();
+  return *gripper;
+}
+
 std::string GraspLine(const SceneDescription& scene, const Eigen::Isometry3d& X_WG, double width) {
   const Eigen::Isometry3d X_CG = scene.CloudCamera()->X_WC.inverse() * X_WG;
   const Eigen::Quaterniond q(X_CG.linear());

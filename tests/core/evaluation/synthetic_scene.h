@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include "core/geometry/triangle_mesh.h"
+#include "core/gripper/gripper_model.h"
 #include "core/sim/scene_description.h"
 
 namespace fitgrasp::testing {
@@ -49,6 +50,14 @@ Eigen::Isometry3d TopDownGrasp(const Eigen::Vector3d& p_WG);
 /// TopDownGrasp turned by `angle` (rad) about x_W: the retreat direction −z_G is
 /// (0, sin angle, cos angle), i.e. tilted toward +y for a positive angle.
 Eigen::Isometry3d TiltedGrasp(const Eigen::Vector3d& p_WG, double angle);
+
+/// A fixed grooved gripper for tests that depend on the fingertip shape (the default gripper in
+/// grippers/default may be redesigned): two 20 mm-long pads with symmetric 10 mm-radius grooves
+/// 3 mm deep (arc ±45.57° about +y, groove bottoms 20 mm apart at the reference width 0.020),
+/// fingers from z = −45 mm to the tips at z = +10 mm, 9 mm thick; the default's palm box
+/// (50 x 70 x 30 mm at z = −60 mm) and wrist cylinder (r 25 mm, 40 mm long at z = −95 mm);
+/// width 10–30 mm; contact allowance 1 mm.
+const GripperModel& SymmetricGroovedGripper();
 
 /// The grasp as the JSON line `fitgrasp plan --json` prints (pose in camera_0's frame C).
 std::string GraspLine(const SceneDescription& scene, const Eigen::Isometry3d& X_WG, double width);
