@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <thread>
@@ -28,6 +29,7 @@
 #include "core/geometry/normal_estimation.h"
 #include "core/gripper/gripper_yaml.h"
 #include "core/planning/grasp_planner.h"
+#include "core/sim/scene_description.h"
 
 namespace fitgrasp {
 namespace {
@@ -152,6 +154,7 @@ int RunFit(const FitArgs& args) {
 }
 
 struct PlanArgs {
+  std::string scene;
   std::string cloud;
   std::string gripper;
   std::string explorer = "baseline";
@@ -216,7 +219,26 @@ int RunPlan(const PlanArgs& args) {
         absl::StrCat("unknown explorer '", args.explorer, "' (this build has: baseline)")));
   }
   PlanRequest request;
-  auto cloud = LoadPointCloud(args.cloud, {.unit_scale = args.unit_scale});
+  std::string cloud_path = args.cloud;
+  if (!args.scene.empty()) {
+    // A simulator scene folder: its fused cloud, and its bin as an obstacle and seed region.
+    auto scene = LoadSceneDescription((std::filesystem::path(args.scene) / "scene.json").string());
+    if (!scene.ok()) return Fail(scene.status());
+    const CameraDescription* camera = scene->CloudCamera();
+    if (camera == nullptr) {
+      return Fail(absl::InvalidArgumentError("scene has no camera named " + scene->cloud_frame));
+    }
+    if (cloud_path.empty())
+      cloud_path = (std::filesystem::path(args.scene) / scene->cloud).string();
+    BinModel bin;
+    bin.inner_size = scene->bin.inner_size;
+    bin.wall_height = scene->bin.wall_height;
+    bin.wall_thickness = scene->bin.wall_thickness;
+    bin.floor_thickness = scene->bin.floor_thickness;
+    bin.X_CB = camera->X_WC.inverse() * scene->bin.X_WB;
+    request.bin = bin;
+  }
+  auto cloud = LoadPointCloud(cloud_path, {.unit_scale = args.unit_scale});
   if (!cloud.ok()) return Fail(cloud.status());
   request.cloud = *std::move(cloud);
   request.seed = args.seed;
@@ -234,8 +256,9 @@ int RunPlan(const PlanArgs& args) {
   ThreadPool pool(threads);
   const GraspPlanner planner(&pool);
   if (!args.quiet) {
-    std::fprintf(stderr, "fitgrasp: planning on %s (%d points) with gripper '%s', %d threads\n",
-                 args.cloud.c_str(), request.cloud.size(), gripper->name().c_str(), threads);
+    std::fprintf(stderr, "fitgrasp: planning on %s (%d points%s) with gripper '%s', %d threads\n",
+                 cloud_path.c_str(), request.cloud.size(), request.bin ? ", bin model" : "",
+                 gripper->name().c_str(), threads);
   }
   int streamed = 0;
   const auto result = planner.Plan(*gripper, *volume, request, [&](const GraspCandidate& g) {
@@ -285,6 +308,11 @@ int RunPlan(const PlanArgs& args) {
   if (result->grasps.empty()) std::printf("%s\n", result->no_grasp_reason.c_str());
   std::printf("time: prepare %.1f ms, first grasp %.1f ms, plan %.1f ms, total %.1f ms\n",
               result->prepare_ms, result->first_grasp_ms, result->total_ms, total_ms);
+  if (!result->rejections.empty()) {
+    std::printf("rejected:");
+    for (const auto& [reason, n] : result->rejections) std::printf(" %s=%d", reason.c_str(), n);
+    std::printf("\n");
+  }
   return 0;
 }
 
@@ -314,11 +342,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   fit_cmd->add_flag("--json", fit.json, "One JSON object per fit, then a summary object");
   fitgrasp::PlanArgs plan;
-  plan.cloud = fitgrasp::DataPath("data/demo/scene/cloud.pcd");
   plan.gripper = fitgrasp::DataPath("grippers/default/gripper.yaml");
   CLI::App* plan_cmd = app.add_subcommand("plan", "Plan collision-free grasps on a scene cloud");
-  plan_cmd->add_option("--cloud", plan.cloud, "Scene cloud (PCD/PLY, metres, camera frame)")
-      ->capture_default_str();
+  plan_cmd->add_option("--scene", plan.scene,
+                       "Simulator scene folder (cloud + bin model); default: the bundled demo");
+  plan_cmd->add_option("--cloud", plan.cloud, "Scene cloud (PCD/PLY, metres, camera frame)");
   plan_cmd->add_option("--unit-scale", plan.unit_scale, "Multiply coordinates (0.001 for mm)")
       ->capture_default_str();
   plan_cmd->add_option("--gripper", plan.gripper, "Gripper YAML")->capture_default_str();
@@ -340,6 +368,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
   CLI11_PARSE(app, argc, argv);
   if (fit_cmd->parsed()) return fitgrasp::RunFit(fit);
-  if (plan_cmd->parsed()) return fitgrasp::RunPlan(plan);
+  if (plan_cmd->parsed()) {
+    if (plan.cloud.empty() && plan.scene.empty())
+      plan.scene = fitgrasp::DataPath("data/demo/scene");
+    return fitgrasp::RunPlan(plan);
+  }
   return 0;
 }

@@ -8,9 +8,11 @@
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
 // kGrooveRadius about the x axis through the grasp centre, cut kGrooveDepth deep into the inner
 // face, so a 2·kGrooveRadius cylinder centred at the origin touches the whole groove of both
-// fingers at the reference width (the distance between the two groove bottoms). The fingertip
-// ends 1.4 mm past the groove's lip so a 20 mm shaft lying on a floor can be gripped at its axis
-// without the tips touching the floor.
+// fingers at the reference width (the distance between the two groove bottoms).
+// The groove is asymmetric, as on bin-picking jaws: its upper part (toward the palm, −z) runs to
+// the inner face 45.6° above the centre, its lower part stops kGrooveLowerZ below the centre and
+// the fingertip ends kTipZ below it. So a 10-30 mm round part lying on a floor can be gripped at
+// its axis: the tips stay above the floor for any part thicker than 2·kTipZ = 9 mm.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -29,7 +31,8 @@ constexpr double kGrooveRadius = 0.010;
 constexpr double kGrooveDepth = 0.003;
 constexpr double kBackThickness = 0.006;  // Behind the groove bottom.
 constexpr double kPadHalfWidth = 0.010;   // Along x.
-constexpr double kTipZ = 0.0085;          // Fingertip end, 1.4 mm past the groove lip (see below).
+constexpr double kGrooveLowerZ = 0.003;   // Lower end of the groove arc, below the centre.
+constexpr double kTipZ = 0.0045;          // Fingertip end, 1.5 mm past the groove's lower end.
 constexpr double kRootZ = -0.045;         // Where the finger meets the palm.
 constexpr double kTipChamfer = 0.004;     // 45° chamfer on the outer fingertip corner.
 constexpr int kArcSegments = 24;
@@ -41,19 +44,23 @@ struct FingerGeometry {
 
 // Finger on the +y side.
 FingerGeometry PositiveFinger() {
-  const double bottom = 0.5 * kReferenceWidth;   // Groove bottom, |y|.
-  const double inner = bottom - kGrooveDepth;    // Inner face, |y|.
-  const double back = bottom + kBackThickness;   // Back face, |y|.
-  const double centre = bottom - kGrooveRadius;  // Groove axis, y.
-  const double half_angle = std::acos((inner - centre) / kGrooveRadius);
+  const double bottom = 0.5 * kReferenceWidth;                        // Groove bottom, |y|.
+  const double inner = bottom - kGrooveDepth;                         // Inner face, |y|.
+  const double back = bottom + kBackThickness;                        // Back face, |y|.
+  const double centre = bottom - kGrooveRadius;                       // Groove axis, y.
+  const double upper = -std::acos((inner - centre) / kGrooveRadius);  // Angle of the upper lip.
+  const double lower = std::asin(kGrooveLowerZ / kGrooveRadius);
+  const double lower_y = centre + kGrooveRadius * std::cos(lower);
   FingerGeometry g;
+  // Counter-clockwise in (y, z): root, back face, chamfered tip, up the tip's inner face to the
+  // groove's lower end, the groove (z falling, toward the palm), the inner face to the root.
   g.outline = {{inner, kRootZ},
                {back, kRootZ},
                {back, kTipZ - kTipChamfer},
                {back - kTipChamfer, kTipZ},
-               {inner, kTipZ}};
+               {lower_y, kTipZ}};
   for (int i = 0; i <= kArcSegments; ++i) {
-    const double a = half_angle - 2.0 * half_angle * i / kArcSegments;
+    const double a = lower + (upper - lower) * i / kArcSegments;
     const Eigen::Vector2d p(centre + kGrooveRadius * std::cos(a), kGrooveRadius * std::sin(a));
     g.groove.push_back(p);
     g.outline.push_back(p);

@@ -16,7 +16,11 @@ struct CorrespondenceOptions {
   double min_normal_angle = 0.75 * std::numbers::pi;  // 135°
   /// Antipodal filter: a finger's pair survives only if its object normal is at least this far
   /// from the other finger's mean object normal; afterwards the two means must be too.
-  double min_antipodal_angle = 0.75 * std::numbers::pi;  // 135°
+  /// ISF-NOTES suggests 135°, but parts seen from above show only their upper quadrants: at a
+  /// correct groove grasp on a round part the two patches' normals are 90–120° apart, and 135°
+  /// rejected every ground-truth grasp of a simulated light-clutter bin (6 of 6). 90° still
+  /// rejects both fingers on one face (normals ~0° apart).
+  double min_antipodal_angle = 0.5 * std::numbers::pi;  // 90°
   /// Distance gate, per finger: drop pairs farther than max(gate_voxels · voxel,
   /// gate_median · that finger's median pair distance).
   double gate_voxels = 3.0;

@@ -82,7 +82,7 @@ SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolum
     return e;
   }
   const Eigen::Vector3d p = fit->X_CG.translation();
-  if (scene.roi() && !scene.roi()->Contains(p)) {
+  if (!scene.InRegion(p)) {
     e.reason = "outside_roi";
     e.regret = Regret(fit_term, false, true);
     return e;

@@ -9,6 +9,21 @@
 #include "core/geometry/voxel_filter.h"
 
 namespace fitgrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Inside the bin's inner volume: `wall_margin` from the walls and above the floor, up to
+// `height_margin` above the rim.
+bool InsideBin(const BinModel& bin, double wall_margin, double height_margin,
+               const Eigen::Vector3d& p_C) {
+  const Eigen::Vector3d p_B = bin.X_CB.inverse() * p_C;
+  return std::abs(p_B.x()) <= 0.5 * bin.inner_size.x() - wall_margin &&
+         std::abs(p_B.y()) <= 0.5 * bin.inner_size.y() - wall_margin && p_B.z() >= wall_margin &&
+         p_B.z() <= bin.wall_height + height_margin;
+}
+
+}  // namespace
 
 absl::Status Validate(const ScenePreparationOptions& o) {
   if (!(o.voxel >= 0.0) || o.voxel > 0.05) {
@@ -26,7 +41,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                                                    const std::optional<AlignedBox>& roi_C,
                                                    const std::optional<BinModel>& bin,
                                                    const ScenePreparationOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   FITGRASP_RETURN_IF_ERROR(Validate(options));
   FITGRASP_RETURN_IF_ERROR(ValidateSceneCloud(cloud_C, options.limits));
   if (roi_C) {
@@ -39,7 +54,15 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   }
   if (bin) FITGRASP_RETURN_IF_ERROR(Validate(*bin));
 
+  ScenePreparationTimes times;
+  auto lap = [last = Clock::now()]() mutable {
+    const auto now = Clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+    last = now;
+    return ms;
+  };
   PointCloud cloud = options.voxel > 0.0 ? VoxelThin(cloud_C, options.voxel) : cloud_C;
+  times.thin_ms = lap();
   cloud.sensor_origin = cloud_C.sensor_origin;
   bool estimated = false;
   if (!cloud.has_normals()) {
@@ -49,13 +72,42 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
     FITGRASP_ASSIGN_OR_RETURN(cloud.normals, EstimateNormals(cloud, normals));
     estimated = true;
   }
-  PointCloud region = roi_C ? CropToBox(cloud, *roi_C) : cloud;
+  times.normals_ms = lap();
+  std::vector<int> inside;
+  inside.reserve(static_cast<size_t>(cloud.size()));
+  for (int i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d p = cloud.points.col(i);
+    if (roi_C && !roi_C->Contains(p)) continue;
+    if (bin && !InsideBin(*bin, options.bin_wall_margin, options.bin_height_margin, p)) continue;
+    inside.push_back(i);
+  }
+  PointCloud region = SelectPoints(cloud, inside);
   if (region.size() < 10) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "the region of interest holds %d points of the %d-point cloud; at least 10 are needed",
-        region.size(), cloud.size()));
+        "the region of interest%s holds %d points of the %d-point cloud; at least 10 are needed",
+        bin ? " (inside the bin)" : "", region.size(), cloud.size()));
   }
+  std::optional<PlaneFit> plane;
+  PointCloud seed_region = region;
+  if (options.exclude_support_plane) {
+    // Fit on a thinned copy (RANSAC is quadratic in density), take inliers from the full region.
+    const Eigen::Matrix3Xd coarse = VoxelThin(region, options.support_plane_voxel).points;
+    plane = FindDominantPlane(coarse, options.support_plane);
+    if (plane) {
+      std::vector<int> keep;
+      for (int i = 0; i < region.size(); ++i) {
+        if (std::abs(plane->normal.dot(region.points.col(i)) + plane->offset) >
+            options.support_plane.distance) {
+          keep.push_back(i);
+        }
+      }
+      // A region that is all plane (an empty table) keeps its points: seeds there fail honestly.
+      if (keep.size() >= 10) seed_region = SelectPoints(region, keep);
+    }
+  }
+  times.region_ms = lap();
   FITGRASP_ASSIGN_OR_RETURN(ScenePyramid pyramid, ScenePyramid::Build(cloud, options.pyramid));
+  times.index_ms = lap();
   Eigen::Matrix3Xd obstacles = cloud.points;
   if (bin) {
     const Eigen::Matrix3Xd walls = SampleBinSurfaces(*bin, options.bin_sample_spacing);
@@ -64,26 +116,23 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   }
   PlanningScene scene(std::move(cloud), std::move(region), std::move(pyramid),
                       SceneCollisionChecker(obstacles, options.obstacle_cell));
+  times.obstacles_ms = lap();
   scene.roi_ = roi_C;
-  scene.seed_region_ = scene.region_;
-  if (options.exclude_support_plane) {
-    scene.support_plane_ = FindDominantPlane(scene.region_.points, options.support_plane);
-    if (scene.support_plane_) {
-      std::vector<char> on_plane(static_cast<size_t>(scene.region_.size()), 0);
-      for (const int i : scene.support_plane_->inliers) on_plane[static_cast<size_t>(i)] = 1;
-      std::vector<int> keep;
-      for (int i = 0; i < scene.region_.size(); ++i) {
-        if (!on_plane[static_cast<size_t>(i)]) keep.push_back(i);
-      }
-      // A region that is all plane (an empty table) keeps its points: seeds there fail honestly.
-      if (keep.size() >= 10) scene.seed_region_ = SelectPoints(scene.region_, keep);
-    }
-  }
+  scene.bin_ = bin;
+  scene.bin_wall_margin_ = options.bin_wall_margin;
+  scene.bin_height_margin_ = options.bin_height_margin;
+  scene.seed_region_ = std::move(seed_region);
+  scene.support_plane_ = std::move(plane);
   scene.input_points_ = cloud_C.size();
   scene.estimated_normals_ = estimated;
-  scene.prepare_ms_ =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  scene.times_ = times;
   return scene;
+}
+
+bool PlanningScene::InRegion(const Eigen::Vector3d& p_C) const {
+  if (roi_ && !roi_->Contains(p_C)) return false;
+  return !bin_ || InsideBin(*bin_, bin_wall_margin_, bin_height_margin_, p_C);
 }
 
 }  // namespace fitgrasp

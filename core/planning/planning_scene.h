@@ -27,6 +27,23 @@ struct ScenePreparationOptions {
   /// grasped, and k-means centres there waste ISF runs. It stays an obstacle and ISF surface.
   bool exclude_support_plane = true;
   PlaneSegmentationOptions support_plane = {};
+  /// The plane is fitted on the region thinned to this voxel (then inliers are taken from the
+  /// full region), metres: RANSAC cost falls with the square of it.
+  double support_plane_voxel = 0.005;
+  /// With a bin model, seeds and grasp points must lie inside the bin: at least this far from the
+  /// inner walls and above the floor, and at most `bin_height_margin` above the rim. Metres.
+  double bin_wall_margin = 0.003;
+  double bin_height_margin = 0.10;
+};
+
+/// Where the preparation of a scene spent its time, milliseconds.
+struct ScenePreparationTimes {
+  double thin_ms = 0.0;
+  double normals_ms = 0.0;
+  double region_ms = 0.0;  ///< ROI / bin crop and support-plane removal.
+  double index_ms = 0.0;   ///< ISF pyramid (k-d trees).
+  double obstacles_ms = 0.0;
+  double total_ms = 0.0;
 };
 
 /// kInvalidArgument naming the bad field.
@@ -53,10 +70,14 @@ class PlanningScene {
   /// The support plane that was left out of seeding, if any.
   const std::optional<PlaneFit>& support_plane() const { return support_plane_; }
   const std::optional<AlignedBox>& roi() const { return roi_; }
+  /// True when `p_C` may hold a seed or a grasp point: inside the ROI (if any) and inside the bin
+  /// (if a bin model was given).
+  bool InRegion(const Eigen::Vector3d& p_C) const;
   const ScenePyramid& pyramid() const { return pyramid_; }
   const SceneCollisionChecker& obstacles() const { return obstacles_; }
   int input_points() const { return input_points_; }
-  double prepare_ms() const { return prepare_ms_; }
+  double prepare_ms() const { return times_.total_ms; }
+  const ScenePreparationTimes& times() const { return times_; }
   bool estimated_normals() const { return estimated_normals_; }
 
  private:
@@ -74,7 +95,10 @@ class PlanningScene {
   ScenePyramid pyramid_;
   SceneCollisionChecker obstacles_;
   int input_points_ = 0;
-  double prepare_ms_ = 0.0;
+  std::optional<BinModel> bin_;
+  double bin_wall_margin_ = 0.0;
+  double bin_height_margin_ = 0.0;
+  ScenePreparationTimes times_;
   bool estimated_normals_ = false;
 };
 

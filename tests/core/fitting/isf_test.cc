@@ -18,8 +18,9 @@ using testing::SampleMesh;
 
 constexpr double kPositionTolerance = 0.001;  // m
 constexpr double kAngleTolerance = 2.0 * M_PI / 180.0;
-constexpr double kWidthTolerance = 0.0005;  // m
-constexpr double kGrooveRadius = 0.010;     // The default gripper's groove.
+constexpr double kWidthTolerance = 0.0005;      // m
+constexpr double kNoisyWidthTolerance = 0.001;  // m: the σ of the noise test.
+constexpr double kGrooveRadius = 0.010;         // The default gripper's groove.
 
 // Pose of the test cylinder (axis = its local x) in the scene frame C.
 Eigen::Isometry3d CylinderPose() { return Pose({0.02, -0.01, 0.45}, {0.3, -0.2, 0.5}); }
@@ -158,7 +159,7 @@ TEST(IsfTest, ToleratesMillimetreNoiseAndMissingPoints) {
     const CylinderFitError error = ErrorOnCylinder(result->X_CG);
     EXPECT_LT(error.axis_angle, kAngleTolerance) << "trial " << trial;
     EXPECT_LT(error.origin_offset, kPositionTolerance) << "trial " << trial;
-    EXPECT_NEAR(result->width, 2.0 * kGrooveRadius, kWidthTolerance) << "trial " << trial;
+    EXPECT_NEAR(result->width, 2.0 * kGrooveRadius, kNoisyWidthTolerance) << "trial " << trial;
   }
 }
 

@@ -64,13 +64,17 @@ TEST(GraspCollisionCheckerTest, PointAboveTheGripperCollidesOnTheApproach) {
   EXPECT_EQ(v.phase, "approach");
 }
 
-TEST(GraspCollisionCheckerTest, NeighbourInTheClosingPathCollides) {
-  // Just inside where the +y finger passes while closing from 30 mm to the fitted 20 mm.
-  const CollisionVerdict v = CheckPointsInG({{0.0, 0.0125, 0.005}}, 0.020);
-  const CollisionVerdict open = CheckPointsInG({{0.0, 0.0125, 0.005}}, 0.030);
+TEST(GraspCollisionCheckerTest, NeighbourBesideTheFittedFingerBlocksTheOpenJaw) {
+  // Behind the +y finger's back face (y = 16 mm at width 20 mm), above the groove: free for
+  // the fitted finger but inside it when the jaw is open for the approach (30 mm: 21 mm).
+  const Eigen::Vector3d p(0.0, 0.0175, -0.008);
+  const CollisionVerdict fitted = CheckPointsInG({p}, 0.020);
+  const CollisionVerdict at_open_width = CheckPointsInG({p}, 0.030);
 
-  EXPECT_FALSE(v.collision_free);
-  EXPECT_FALSE(open.collision_free);
+  EXPECT_FALSE(fitted.collision_free);
+  EXPECT_EQ(fitted.phase, "approach");
+  EXPECT_FALSE(at_open_width.collision_free);
+  EXPECT_EQ(at_open_width.phase, "grasp");
 }
 
 TEST(GraspCollisionCheckerTest, WiderJawMovesTheFingersOut) {
