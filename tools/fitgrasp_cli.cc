@@ -29,6 +29,8 @@
 #include "core/geometry/normal_estimation.h"
 #include "core/gripper/gripper_yaml.h"
 #include "core/planning/grasp_planner.h"
+#include "core/planning/planner_overrides.h"
+#include "core/render/grasp_render.h"
 #include "core/sim/scene_description.h"
 
 namespace fitgrasp {
@@ -166,6 +168,8 @@ struct PlanArgs {
   double time_budget_s = 2.0;
   int threads = 0;
   uint64_t seed = 1;
+  std::vector<std::string> overrides;
+  std::string render;
   bool json = false;
   bool quiet = false;
 };
@@ -220,6 +224,7 @@ int RunPlan(const PlanArgs& args) {
   }
   PlanRequest request;
   std::string cloud_path = args.cloud;
+  std::optional<PinholeView> view;
   if (!args.scene.empty()) {
     // A simulator scene folder: its fused cloud, and its bin as an obstacle and seed region.
     auto scene = LoadSceneDescription((std::filesystem::path(args.scene) / "scene.json").string());
@@ -245,6 +250,10 @@ int RunPlan(const PlanArgs& args) {
   request.options.max_grasps = args.max_grasps;
   request.options.max_isf_runs = args.max_isf_runs;
   request.options.time_budget_s = args.time_budget_s;
+  for (const std::string& assignment : args.overrides) {
+    if (absl::Status s = ApplyPlannerOverride(assignment, &request.options); !s.ok())
+      return Fail(s);
+  }
   if (!args.roi.empty()) {
     auto v = ParseNumbers(args.roi, 6, "--roi");
     if (!v.ok()) return Fail(v.status());
@@ -269,6 +278,18 @@ int RunPlan(const PlanArgs& args) {
     }
   });
   if (!result.ok()) return Fail(result.status());
+  if (!args.render.empty()) {
+    const std::string title =
+        absl::StrCat(result->grasps.size(), " grasps, ", result->isf_runs, " ISF runs, ",
+                     static_cast<int>(result->total_ms), " ms");
+    if (absl::Status s =
+            RenderGrasps(request.cloud, *gripper, result->grasps,
+                         view.value_or(FitView(request.cloud)), args.render, {.title = title});
+        !s.ok()) {
+      return Fail(s);
+    }
+    if (!args.quiet) std::fprintf(stderr, "fitgrasp: wrote %s\n", args.render.c_str());
+  }
   const double total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (args.json) {
@@ -364,10 +385,21 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   plan_cmd->add_option("--seed", plan.seed, "Random seed (same seed, same output)")
       ->capture_default_str();
+  plan_cmd->add_option("--set", plan.overrides,
+                       "Planner option name=value (repeatable; see --list-options)");
+  plan_cmd->add_option("--render", plan.render, "Draw the grasps over the depth view into a PNG");
+  bool list_options = false;
+  plan_cmd->add_flag("--list-options", list_options, "List the options --set accepts and exit");
   plan_cmd->add_flag("--json", plan.json, "One JSON object per grasp, then a summary object");
   plan_cmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
   CLI11_PARSE(app, argc, argv);
   if (fit_cmd->parsed()) return fitgrasp::RunFit(fit);
+  if (plan_cmd->parsed() && list_options) {
+    for (const auto& o : fitgrasp::ListPlannerOverrides()) {
+      std::printf("%-24s %s\n", o.name.c_str(), o.description.c_str());
+    }
+    return 0;
+  }
   if (plan_cmd->parsed()) {
     if (plan.cloud.empty() && plan.scene.empty())
       plan.scene = fitgrasp::DataPath("data/demo/scene");

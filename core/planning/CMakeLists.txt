@@ -6,6 +6,7 @@ fitgrasp_add_library(fitgrasp_planning
     explorer.cc
     grasp_collision_checker.cc
     grasp_planner.cc
+    planner_overrides.cc
     kmeans.cc
     mesh_volume.cc
     planning_scene.cc

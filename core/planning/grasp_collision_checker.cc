@@ -107,7 +107,8 @@ SceneCollisionChecker::SceneCollisionChecker(const Eigen::Matrix3Xd& points_C, d
 }
 
 template <typename Visit>
-bool SceneCollisionChecker::AnyInBox(const AlignedBox& box, Visit&& visit) const {
+bool SceneCollisionChecker::CountInBox(const AlignedBox& box, int needed, Visit&& visit,
+                                       int* last) const {
   if (points_.cols() == 0) return false;
   const Eigen::Vector3d lo = box.min.cwiseMax(bounds_.min);
   const Eigen::Vector3d hi = box.max.cwiseMin(bounds_.max);
@@ -120,7 +121,11 @@ bool SceneCollisionChecker::AnyInBox(const AlignedBox& box, Visit&& visit) const
       const int row = (z * dims_.y() + y) * dims_.x();
       for (int k = cell_start_[static_cast<size_t>(row + c0.x())];
            k < cell_start_[static_cast<size_t>(row + c1.x() + 1)]; ++k) {
-        if (visit(order_[static_cast<size_t>(k)])) return true;
+        const int i = order_[static_cast<size_t>(k)];
+        if (visit(i) && --needed <= 0) {
+          *last = i;
+          return true;
+        }
       }
     }
   }
@@ -131,14 +136,16 @@ CollisionVerdict SceneCollisionChecker::Check(const GripperCollisionVolume& grip
                                               const Eigen::Isometry3d& X_CG, double width,
                                               const CollisionCheckOptions& options) const {
   const GripperModel& model = gripper.gripper();
-  const double allowance = model.spec().contact_allowance;
+  const double allowance = std::max(model.spec().contact_allowance, options.contact_allowance);
+  const int needed = std::max(1, options.min_points);
   const double open_width =
       std::min(model.max_width(), std::max(width, width + 2.0 * options.pregrasp_clearance));
   const Eigen::Isometry3d X_GC = X_CG.inverse();
   CollisionVerdict verdict;
-  auto hit = [&](const std::string& part, const char* phase, int point) {
+  int point = -1;
+  auto hit = [&](const std::string& part, const char* phase) {
     verdict = {false, part, phase, point};
-    return true;
+    return verdict;
   };
   for (const GripperCollisionVolume::Part& part : gripper.parts()) {
     const double dy_fit =
@@ -147,35 +154,41 @@ CollisionVerdict SceneCollisionChecker::Check(const GripperCollisionVolume& grip
         part.finger >= 0 ? model.FingerOffset(part.finger, open_width).translation().y() : 0.0;
     // Fitted pose: inside the part, and (fingers) not within the allowance of a contact face.
     const AlignedBox grasp_box = PosedBounds(Shifted(part.volume.bounds(), dy_fit), X_CG, 0.0);
-    if (AnyInBox(grasp_box, [&](int i) {
-          const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy_fit, 0);
-          if (!part.volume.Contains(p)) return false;
-          if (part.contact != nullptr && ContactDistance(*part.contact, p) <= allowance)
-            return false;
-          return hit(part.name, "grasp", i);
-        })) {
-      return verdict;
+    if (CountInBox(
+            grasp_box, needed,
+            [&](int i) {
+              const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy_fit, 0);
+              if (!part.volume.Contains(p)) return false;
+              return part.contact == nullptr || ContactDistance(*part.contact, p) > allowance;
+            },
+            &point)) {
+      return hit(part.name, "grasp");
     }
     // Approach: swept back along −z_G, fingers opened.
     const AlignedBox approach_box =
         PosedBounds(Shifted(part.volume.bounds(), dy_open), X_CG, options.approach_distance);
-    if (AnyInBox(approach_box, [&](int i) {
-          const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy_open, 0);
-          return part.volume.ContainsSwept(p, options.approach_distance) &&
-                 hit(part.name, "approach", i);
-        })) {
-      return verdict;
+    if (CountInBox(
+            approach_box, needed,
+            [&](int i) {
+              const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy_open, 0);
+              return part.volume.ContainsSwept(p, options.approach_distance);
+            },
+            &point)) {
+      return hit(part.name, "approach");
     }
     // Closing: fingers at intermediate widths between open and fitted.
     if (part.finger < 0) continue;
     for (int k = 1; k <= options.closing_steps; ++k) {
       const double w = open_width + (width - open_width) * k / (options.closing_steps + 1.0);
       const double dy = model.FingerOffset(part.finger, w).translation().y();
-      if (AnyInBox(PosedBounds(Shifted(part.volume.bounds(), dy), X_CG, 0.0), [&](int i) {
-            const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy, 0);
-            return part.volume.Contains(p) && hit(part.name, "closing", i);
-          })) {
-        return verdict;
+      if (CountInBox(
+              PosedBounds(Shifted(part.volume.bounds(), dy), X_CG, 0.0), needed,
+              [&](int i) {
+                const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy, 0);
+                return part.volume.Contains(p);
+              },
+              &point)) {
+        return hit(part.name, "closing");
       }
     }
   }

@@ -21,6 +21,13 @@ struct CollisionCheckOptions {
   double pregrasp_clearance = 0.005;
   /// Intermediate widths checked while the jaw closes from the pre-grasp width to the fit.
   int closing_steps = 2;
+  /// A part collides only when at least this many obstacle points are inside it: single
+  /// flying pixels (sensor outliers) do not veto a grasp.
+  int min_points = 3;
+  /// Scene points this close to a contact face are contact, not collision, metres: the larger of
+  /// this and the gripper's contact_allowance (the planner raises it to 3x the fit's residual on
+  /// noisy clouds).
+  double contact_allowance = 0.0;
 };
 
 /// Which part of the gripper hit the scene, and when.
@@ -64,16 +71,17 @@ class SceneCollisionChecker {
 
   /// Tests the gripper at pose X_CG and jaw `width`: the fitted pose (contact allowance at the
   /// contact faces), the straight approach swept back along −z_G with opened fingers, and the
-  /// closing motion. Returns the first hit found.
+  /// closing motion. Returns the first part found holding `min_points` obstacle points.
   CollisionVerdict Check(const GripperCollisionVolume& gripper, const Eigen::Isometry3d& X_CG,
                          double width, const CollisionCheckOptions& options = {}) const;
 
   int size() const { return static_cast<int>(points_.cols()); }
 
  private:
-  // Calls visit(i) for every obstacle point in the grid cells overlapping `box` (frame C).
+  // Calls visit(i) for the obstacle points in the grid cells overlapping `box` (frame C) until
+  // `needed` of them returned true; returns whether that many did (the last one in *last).
   template <typename Visit>
-  bool AnyInBox(const AlignedBox& box, Visit&& visit) const;
+  bool CountInBox(const AlignedBox& box, int needed, Visit&& visit, int* last) const;
 
   Eigen::Matrix3Xd points_;
   AlignedBox bounds_;

@@ -95,8 +95,11 @@ SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolum
     e.regret = Regret(fit_term, false, true);
     return e;
   }
+  CollisionCheckOptions collision_options = o.collision;
+  collision_options.contact_allowance = std::max(
+      collision_options.contact_allowance, o.noise_allowance_factor * fit->point_to_plane_rms);
   const CollisionVerdict verdict =
-      scene.obstacles().Check(collision, fit->X_CG, fit->width, o.collision);
+      scene.obstacles().Check(collision, fit->X_CG, fit->width, collision_options);
   if (!verdict.collision_free) {
     g.collision_free = false;
     e.reason = absl::StrCat("collision:", verdict.phase);
@@ -243,7 +246,10 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
           ex->Report(seeds[i], std::min(1.0, e.regret + 0.25));
           continue;
         }
-        ex->Report(seeds[i], e.regret);
+        const int from_region = static_cast<int>(
+            std::count_if(accepted.begin(), accepted.end(),
+                          [&](const GraspCandidate& a) { return a.region == e.grasp.region; }));
+        ex->Report(seeds[i], std::min(1.0, e.regret + o.region_saturation * from_region));
         if (static_cast<int>(accepted.size()) >= o.max_grasps) continue;
         e.grasp.found_after_s = std::chrono::duration<double>(Clock::now() - control.start).count();
         if (result.first_grasp_ms < 0) result.first_grasp_ms = Ms(control.start, Clock::now());

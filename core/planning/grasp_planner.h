@@ -51,6 +51,12 @@ struct PlannerOptions {
   /// (AlignFreeRotation) before checking them.
   bool align_free_rotation = true;
   FreeRotationOptions free_rotation = {};
+  /// The contact allowance of the collision test grows to this many times the fit's
+  /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance).
+  double noise_allowance_factor = 3.0;
+  /// Diminishing returns per region: each grasp a region (k-means cluster) has already given
+  /// adds this to the regret of its later accepted grasps, so sampling spreads over parts.
+  double region_saturation = 0.1;
   BaselineExplorerOptions explorer = {};
   IsfOptions isf = {};
   CollisionCheckOptions collision = {};

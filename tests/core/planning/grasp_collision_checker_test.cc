@@ -23,7 +23,8 @@ CollisionVerdict CheckPointsInG(const std::vector<Eigen::Vector3d>& points_G, do
   Eigen::Matrix3Xd points_C(3, static_cast<Eigen::Index>(points_G.size()));
   for (size_t i = 0; i < points_G.size(); ++i)
     points_C.col(static_cast<Eigen::Index>(i)) = kX_CG * points_G[i];
-  return SceneCollisionChecker(points_C).Check(Volume(), kX_CG, width);
+  // One point is enough here: these tests are about the geometry of each phase.
+  return SceneCollisionChecker(points_C).Check(Volume(), kX_CG, width, {.min_points = 1});
 }
 
 TEST(GraspCollisionCheckerTest, PointsBetweenTheFingersAreFree) {
@@ -75,6 +76,21 @@ TEST(GraspCollisionCheckerTest, NeighbourBesideTheFittedFingerBlocksTheOpenJaw) 
   EXPECT_EQ(fitted.phase, "approach");
   EXPECT_FALSE(at_open_width.collision_free);
   EXPECT_EQ(at_open_width.phase, "grasp");
+}
+
+TEST(GraspCollisionCheckerTest, ASingleOutlierInThePalmDoesNotVetoButThreePointsDo) {
+  const std::vector<Eigen::Vector3d> one = {{0.0, 0.0, -0.060}};
+  const std::vector<Eigen::Vector3d> three = {
+      {0.0, 0.0, -0.060}, {0.005, 0.0, -0.060}, {0.0, 0.005, -0.060}};
+  auto check = [](const std::vector<Eigen::Vector3d>& points_G) {
+    Eigen::Matrix3Xd points_C(3, static_cast<Eigen::Index>(points_G.size()));
+    for (size_t i = 0; i < points_G.size(); ++i)
+      points_C.col(static_cast<Eigen::Index>(i)) = kX_CG * points_G[i];
+    return SceneCollisionChecker(points_C).Check(Volume(), kX_CG, 0.020, {.min_points = 3});
+  };
+
+  EXPECT_TRUE(check(one).collision_free);
+  EXPECT_FALSE(check(three).collision_free);
 }
 
 TEST(GraspCollisionCheckerTest, WiderJawMovesTheFingersOut) {

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Issue [3/7] "must show": every library part alone in the bin -> fitgrasp plan -> fitgrasp-eval.
+#   bench/single_object_eval.sh [BUILD_DIR] [OUT_DIR] [-- extra fitgrasp plan options]
+# Prints one line per part (grasps planned, grasps passing the ground-truth evaluation) and the
+# totals the issue asks for: parts with >= 10 collision-free grasps, share of grasps that pass.
+set -euo pipefail
+build="${1:-build}"
+out="${2:-/tmp/fitgrasp-single}"
+shift $(( $# >= 2 ? 2 : $# )) || true
+[ "${1:-}" = "--" ] && shift
+extra=("$@")
+sim="$build/tools/fitgrasp-sim"
+plan="$build/tools/fitgrasp"
+eval="$build/tools/fitgrasp-eval"
+mkdir -p "$out"
+ids=$("$sim" --list-objects --json | python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))')
+total_parts=0; parts_ok=0; total_grasps=0; total_pass=0
+printf '%-28s %7s %7s %9s\n' part planned passed plan_ms
+for id in $ids; do
+  dir="$out/$id"
+  [ -f "$dir/scene.json" ] || "$sim" --out "$dir" --ids "$id" --objects 1 --seed 11 --quiet
+  "$plan" plan --scene "$dir" --json --quiet "${extra[@]}" > "$dir/grasps.jsonl"
+  planned=$(grep -c '"position"' "$dir/grasps.jsonl" || true)
+  ms=$(tail -1 "$dir/grasps.jsonl" | python3 -c 'import json,sys; print(int(json.load(sys.stdin)["summary"]["plan_ms"]))')
+  passed=0
+  if [ "$planned" -gt 0 ]; then
+    passed=$("$eval" --scene "$dir" --grasps "$dir/grasps.jsonl" --json | python3 -c '
+import json,sys
+n=0
+for line in sys.stdin:
+    o=json.loads(line)
+    if "summary" not in o and o.get("success"): n+=1
+print(n)')
+  fi
+  printf '%-28s %7d %7d %9d\n' "$id" "$planned" "$passed" "$ms"
+  total_parts=$((total_parts+1)); total_grasps=$((total_grasps+planned)); total_pass=$((total_pass+passed))
+  [ "$planned" -ge 10 ] && parts_ok=$((parts_ok+1))
+done
+echo "parts with >= 10 collision-free grasps: $parts_ok / $total_parts"
+echo "grasps passing fitgrasp-eval: $total_pass / $total_grasps"

@@ -1,0 +1,129 @@
+#include "core/planning/planner_overrides.h"
+
+#include <cmath>
+#include <functional>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+
+namespace fitgrasp {
+namespace {
+
+struct Entry {
+  PlannerOverrideInfo info;
+  std::function<absl::Status(double, PlannerOptions*)> apply;
+};
+
+absl::Status Whole(const std::string& name, double v, int lo, int hi, int* out) {
+  if (v != std::floor(v) || v < lo || v > hi) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "planner option ", name, " must be a whole number in [", lo, ", ", hi, "], got ", v));
+  }
+  *out = static_cast<int>(v);
+  return absl::OkStatus();
+}
+
+absl::Status Real(const std::string& name, double v, double lo, double hi, double* out) {
+  if (!std::isfinite(v) || v < lo || v > hi) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("planner option ", name, " must be in [", lo, ", ", hi, "], got ", v));
+  }
+  *out = v;
+  return absl::OkStatus();
+}
+
+absl::Status Flag(const std::string& name, double v, bool* out) {
+  if (v != 0.0 && v != 1.0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("planner option ", name, " must be 0 or 1, got ", v));
+  }
+  *out = v == 1.0;
+  return absl::OkStatus();
+}
+
+#define FITGRASP_INT(key, field, lo, hi, text)                                                \
+  {                                                                                           \
+    {key, text}, [](double v, PlannerOptions* o) { return Whole(key, v, lo, hi, &o->field); } \
+  }
+#define FITGRASP_REAL(key, field, lo, hi, text)                                              \
+  {                                                                                          \
+    {key, text}, [](double v, PlannerOptions* o) { return Real(key, v, lo, hi, &o->field); } \
+  }
+#define FITGRASP_FLAG(key, field, text)                                              \
+  {                                                                                  \
+    {key, text}, [](double v, PlannerOptions* o) { return Flag(key, v, &o->field); } \
+  }
+
+const std::vector<Entry>& Entries() {
+  static const std::vector<Entry>* entries = new std::vector<Entry>{
+      FITGRASP_INT("max_grasps", max_grasps, 1, 10000, "stop after this many distinct grasps"),
+      FITGRASP_INT("max_isf_runs", max_isf_runs, 1, 1000000, "seed budget"),
+      FITGRASP_INT("batch_size", batch_size, 1, 256, "seeds per guided-sampling round"),
+      FITGRASP_REAL("time_budget_s", time_budget_s, 1e-3, 3600.0, "planning time budget, s"),
+      FITGRASP_REAL("min_finger_coverage", min_finger_coverage, 0.0, 1.0,
+                    "fraction of each finger's contact samples that must touch"),
+      FITGRASP_REAL("max_point_to_plane_rms", max_point_to_plane_rms, 1e-6, 0.05,
+                    "largest accepted fit residual, m"),
+      FITGRASP_REAL("reach_cone_half_angle", reach_cone_half_angle, 0.0, 3.1416,
+                    "largest approach angle from the approach axis, rad"),
+      FITGRASP_REAL("dedup_distance", dedup_distance, 0.0, 1.0, "same-grasp distance, m"),
+      FITGRASP_REAL("dedup_angle", dedup_angle, 0.0, 3.1416, "same-grasp angle, rad"),
+      FITGRASP_REAL("noise_allowance_factor", noise_allowance_factor, 0.0, 20.0,
+                    "contact allowance as a multiple of the fit's RMS"),
+      FITGRASP_REAL("region_saturation", region_saturation, 0.0, 1.0,
+                    "regret added per grasp a region has already given"),
+      FITGRASP_FLAG("align_free_rotation", align_free_rotation,
+                    "turn free rotations toward the approach axis (0/1)"),
+      FITGRASP_INT("clusters", explorer.clusters, 1, 1000, "k-means centres (K)"),
+      FITGRASP_REAL("exploration", explorer.exploration, 0.0, 100.0, "UCB exploration weight"),
+      FITGRASP_REAL("seed_depth", explorer.pose.depth, -0.1, 0.1,
+                    "seed origin beyond the anchor along the approach, m"),
+      FITGRASP_REAL("seed_cone_half_angle", explorer.pose.cone_half_angle, 0.0, 3.1416,
+                    "seed approach cone, rad"),
+      FITGRASP_INT("isf_levels", isf.levels, 1, 8, "ISF pyramid levels (L)"),
+      FITGRASP_INT("isf_max_iterations", isf.max_iterations, 1, 100000, "ISF I0"),
+      FITGRASP_REAL("isf_tolerance", isf.tolerance, 1e-6, 0.5, "ISF epsilon0"),
+      FITGRASP_REAL("approach_distance", collision.approach_distance, 0.0, 2.0,
+                    "straight approach checked free, m"),
+      FITGRASP_REAL("pregrasp_clearance", collision.pregrasp_clearance, 0.0, 0.1,
+                    "opening per side beyond the fitted width for the approach, m"),
+      FITGRASP_INT("collision_min_points", collision.min_points, 1, 1000,
+                   "obstacle points needed inside a part to call it a collision"),
+      FITGRASP_REAL("scene_voxel", scene.voxel, 0.0, 0.05, "voxel the cloud is thinned on, m"),
+  };
+  return *entries;
+}
+
+}  // namespace
+
+const std::vector<PlannerOverrideInfo>& ListPlannerOverrides() {
+  static const std::vector<PlannerOverrideInfo>* list = [] {
+    auto* out = new std::vector<PlannerOverrideInfo>();
+    for (const Entry& e : Entries()) out->push_back(e.info);
+    return out;
+  }();
+  return *list;
+}
+
+absl::Status ApplyPlannerOverride(const std::string& name, double value, PlannerOptions* options) {
+  for (const Entry& e : Entries()) {
+    if (e.info.name == name) return e.apply(value, options);
+  }
+  std::vector<std::string> names;
+  for (const Entry& e : Entries()) names.push_back(e.info.name);
+  return absl::InvalidArgumentError(absl::StrCat("unknown planner option '", name,
+                                                 "' (known: ", absl::StrJoin(names, ", "), ")"));
+}
+
+absl::Status ApplyPlannerOverride(const std::string& assignment, PlannerOptions* options) {
+  const size_t eq = assignment.find('=');
+  double value = 0.0;
+  if (eq == std::string::npos || !absl::SimpleAtod(assignment.substr(eq + 1), &value)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("planner option must be name=number, got '", assignment, "'"));
+  }
+  return ApplyPlannerOverride(assignment.substr(0, eq), value, options);
+}
+
+}  // namespace fitgrasp

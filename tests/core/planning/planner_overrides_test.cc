@@ -1,0 +1,61 @@
+#include "core/planning/planner_overrides.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace fitgrasp {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(PlannerOverridesTest, SetsTheNamedFieldsIncludingNestedOnes) {
+  PlannerOptions options;
+
+  ASSERT_TRUE(ApplyPlannerOverride("max_grasps=25", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("clusters", 9, &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("approach_distance=0.15", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("align_free_rotation=0", &options).ok());
+
+  EXPECT_EQ(options.max_grasps, 25);
+  EXPECT_EQ(options.explorer.clusters, 9);
+  EXPECT_DOUBLE_EQ(options.collision.approach_distance, 0.15);
+  EXPECT_FALSE(options.align_free_rotation);
+}
+
+TEST(PlannerOverridesTest, UnknownNameListsTheKnownOnes) {
+  PlannerOptions options;
+
+  const absl::Status s = ApplyPlannerOverride("max_grapes=3", &options);
+
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(s.message()), HasSubstr("'max_grapes'"));
+  EXPECT_THAT(std::string(s.message()), HasSubstr("max_grasps"));
+}
+
+TEST(PlannerOverridesTest, BadValuesNameTheOptionAndTheRange) {
+  PlannerOptions options;
+
+  const absl::Status fraction = ApplyPlannerOverride("max_grasps=2.5", &options);
+  const absl::Status range = ApplyPlannerOverride("min_finger_coverage=1.5", &options);
+  const absl::Status flag = ApplyPlannerOverride("align_free_rotation=2", &options);
+  const absl::Status syntax = ApplyPlannerOverride("max_grasps", &options);
+
+  EXPECT_THAT(std::string(fraction.message()), HasSubstr("whole number"));
+  EXPECT_THAT(std::string(range.message()), HasSubstr("min_finger_coverage"));
+  EXPECT_THAT(std::string(flag.message()), HasSubstr("0 or 1"));
+  EXPECT_THAT(std::string(syntax.message()), HasSubstr("name=number"));
+  EXPECT_EQ(options.max_grasps, PlannerOptions{}.max_grasps);  // Nothing applied.
+}
+
+TEST(PlannerOverridesTest, EveryListedOptionIsAccepted) {
+  for (const PlannerOverrideInfo& info : ListPlannerOverrides()) {
+    PlannerOptions options;
+    // 1 is inside every option's range (0/1 flags, counts, metres and radians alike).
+    EXPECT_TRUE(ApplyPlannerOverride(info.name, 1.0, &options).ok() ||
+                ApplyPlannerOverride(info.name, 0.01, &options).ok())
+        << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace fitgrasp

@@ -1,0 +1,1 @@
+fitgrasp_add_test(grasp_render_test DEPS fitgrasp_render opencv_imgcodecs)
