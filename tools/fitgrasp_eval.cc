@@ -13,12 +13,14 @@
 // grasp line, unknown gripper, bad option value). Details in docs/evaluation.md.
 #include <atomic>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "absl/strings/str_cat.h"
 #include <CLI/CLI.hpp>
 
 #include "core/common/data_path.h"
@@ -47,7 +49,8 @@ struct EvalArgs {
 };
 
 int Fail(const absl::Status& status) {
-  std::fprintf(stderr, "fitgrasp-eval: error: %s\n", std::string(status.message()).c_str());
+  const std::string message(status.message());
+  std::fprintf(stderr, "fitgrasp-eval: error: %s\n", message.c_str());
   const absl::StatusCode code = status.code();
   return code == absl::StatusCode::kInvalidArgument || code == absl::StatusCode::kNotFound ||
                  code == absl::StatusCode::kFailedPrecondition
@@ -87,9 +90,9 @@ absl::StatusOr<std::vector<GraspVerdict>> EvaluateAll(const GraspEvaluator& eval
   std::vector<GraspVerdict> verdicts;
   for (size_t i = 0; i < grasps.size(); ++i) {
     if (!results[i]->ok()) {
-      return absl::Status(results[i]->status().code(),
-                          grasp_file + ":" + std::to_string(grasps[i].line) + ": " +
-                              std::string(results[i]->status().message()));
+      return absl::Status(
+          results[i]->status().code(),
+          absl::StrCat(grasp_file, ":", grasps[i].line, ": ", results[i]->status().message()));
     }
     verdicts.push_back(**std::move(results[i]));
   }
@@ -157,7 +160,7 @@ int Run(EvalArgs args) {
 }  // namespace
 }  // namespace fitgrasp
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   CLI::App app{"fitgrasp-eval: score planned grasps against a simulated scene's ground truth"};
   fitgrasp::EvalArgs args;
   fitgrasp::GraspEvaluationOptions& o = args.options;
@@ -196,4 +199,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : fitgrasp::kExitBadInput;
   }
   return fitgrasp::Run(std::move(args));
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "fitgrasp-eval: internal error: %s\n", e.what());
+  return fitgrasp::kExitInternal;
 }

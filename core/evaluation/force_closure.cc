@@ -125,7 +125,7 @@ absl::StatusOr<ForceClosureResult> EvaluateForceClosure(const Eigen::Matrix3Xd& 
   // Rank from the eigenvalues of W·Wᵀ (the squared singular values of W).
   const Eigen::Matrix<double, 6, 6> gram = wrenches * wrenches.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eigen(gram);
-  const Eigen::Matrix<double, 6, 1> lambda = eigen.eigenvalues();
+  const Eigen::Matrix<double, 6, 1>& lambda = eigen.eigenvalues();
   result.rank = static_cast<int>((lambda.array() > 1e-18 * lambda.maxCoeff()).count());
   if (result.rank < 6) return result;  // Flat wrench set: some wrench cannot be resisted.
   absl::StatusOr<double> margin = HullMargin(wrenches, "Pp");

@@ -81,16 +81,18 @@ const char* CollisionPhaseName(CollisionPhase phase) {
 }
 
 absl::Status Validate(const GraspEvaluationOptions& options) {
-  FITGRASP_RETURN_IF_ERROR(
-      Validate(ForceClosureOptions{.friction_coefficient = options.friction_coefficient,
-                                   .cone_edges = options.friction_cone_edges,
-                                   .min_epsilon = options.min_epsilon}));
-  FITGRASP_RETURN_IF_ERROR(NonNegative(options.approach_distance, "approach_distance"));
-  FITGRASP_RETURN_IF_ERROR(NonNegative(options.approach_opening, "approach_opening"));
-  FITGRASP_RETURN_IF_ERROR(Positive(options.sweep_step, "sweep_step"));
-  FITGRASP_RETURN_IF_ERROR(Positive(options.contact_tolerance, "contact_tolerance"));
-  FITGRASP_RETURN_IF_ERROR(NonNegative(options.contact_band, "contact_band"));
-  FITGRASP_RETURN_IF_ERROR(Positive(options.contact_sample_spacing, "contact_sample_spacing"));
+  for (const absl::Status& status :
+       {Validate(ForceClosureOptions{.friction_coefficient = options.friction_coefficient,
+       .cone_edges = options.friction_cone_edges,
+       .min_epsilon = options.min_epsilon}),
+        NonNegative(options.approach_distance, "approach_distance"),
+        NonNegative(options.approach_opening, "approach_opening"),
+        Positive(options.sweep_step, "sweep_step"),
+        Positive(options.contact_tolerance, "contact_tolerance"),
+        NonNegative(options.contact_band, "contact_band"),
+        Positive(options.contact_sample_spacing, "contact_sample_spacing")}) {
+    if (!status.ok()) return status;
+  }
   if (!(options.max_normal_angle > 0.0) || !(options.max_normal_angle <= std::numbers::pi)) {
     return absl::InvalidArgumentError(
         absl::StrCat("max_normal_angle must be in (0, pi] rad, got ", options.max_normal_angle));
@@ -187,7 +189,9 @@ void GraspEvaluator::Impl::CheckApproach(const GroundTruthScene& scene,
     }
   }
   // Closing: each finger moves by half the width change, so width steps of 2·step.
-  for (double w = open; w > verdict->width + 1e-12; w -= 2.0 * step) {
+  const int closing_steps = static_cast<int>(std::ceil((open - verdict->width) / (2.0 * step)));
+  for (int k = 0; k < closing_steps; ++k) {
+    const double w = open - 2.0 * step * k;
     std::vector<CollisionHit> hits =
         Hits(scene, verdict->X_WG, w + allowance, kFingerParts, CollisionPhase::kClosing, w);
     if (!hits.empty()) {
@@ -286,17 +290,18 @@ absl::Status GraspEvaluator::Impl::MeasureContacts(const GroundTruthScene& scene
     for (const Touch& t : on_target) {
       if (t.signed_distance <= band) first.push_back(t);
     }
-    Eigen::Matrix3Xd points(3, first.size());
-    for (size_t k = 0; k < first.size(); ++k) points.col(k) = first[k].p_WC;
+    Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(first.size()));
+    for (Eigen::Index k = 0; k < points.cols(); ++k) points.col(k) = first[k].p_WC;
     for (int k : FarthestPoints(points, options.max_contacts_per_finger)) {
       contacts.push_back(first[k]);
     }
   }
   verdict->fit_error = std::sqrt(
       sum_squared / static_cast<double>(verdict->finger_samples[0] + verdict->finger_samples[1]));
-  Eigen::Matrix3Xd p_WC(3, contacts.size());
-  Eigen::Matrix3Xd n_W(3, contacts.size());
-  for (size_t k = 0; k < contacts.size(); ++k) {
+  const auto num_contacts = static_cast<Eigen::Index>(contacts.size());
+  Eigen::Matrix3Xd p_WC(3, num_contacts);
+  Eigen::Matrix3Xd n_W(3, num_contacts);
+  for (Eigen::Index k = 0; k < num_contacts; ++k) {
     p_WC.col(k) = contacts[k].p_WC;
     n_W.col(k) = contacts[k].n_W;
   }

@@ -84,6 +84,12 @@ struct CollisionHit {
 /// The verdict on one grasp and what was measured on the ground truth.
 struct GraspVerdict {
   bool success = false;  ///< collision-free (incl. approach) ∧ both fingers on one object ∧ FC.
+  bool width_in_range = true;
+  bool collision_free = true;  ///< At the grasp pose.
+  bool approach_free = true;   ///< Approach and closing sweeps (true when not checked).
+  bool force_closure = false;
+  int object_id = -1;      ///< SceneObject::id of `object`, -1 when none.
+  int contact_points = 0;  ///< Contacts used in the force-closure test.
   /// "ok", or why not: width_out_of_range, collision:<kind>:<obstacle>,
   /// approach_collision:<kind>:<obstacle>, closing_collision:<kind>:<obstacle>, no_contact,
   /// one_finger_contact, different_objects, no_force_closure (docs/evaluation.md).
@@ -91,25 +97,19 @@ struct GraspVerdict {
   Eigen::Isometry3d X_WG = Eigen::Isometry3d::Identity();  ///< The grasp in the world.
   double width = 0.0;                                      ///< Planned jaw width, m.
   double approach_width = 0.0;  ///< Jaw opening the approach was checked at, m.
-  bool width_in_range = true;
-  bool collision_free = true;  ///< At the grasp pose.
-  bool approach_free = true;   ///< Approach and closing sweeps (true when not checked).
   /// Grasp-pose hits (all of them), then the first colliding pose of each sweep (all its hits).
   std::vector<CollisionHit> hits;
   /// Per finger (spec order): the object it touches most ("" = none) and its touching samples.
   std::array<std::string, 2> finger_object;
   std::array<int, 2> finger_samples = {0, 0};
   std::string object;  ///< The object both fingers touch ("" = none).
-  int object_id = -1;  ///< Its SceneObject::id, -1 when none.
   /// Contact area per finger on `object`, m² (touching samples × area per sample).
   std::array<double, 2> contact_area = {0.0, 0.0};
   /// RMS distance of the touching samples of both fingers to `object`'s surface, m (NaN when
   /// no object is touched by both).
   double fit_error = std::numeric_limits<double>::quiet_NaN();
-  bool force_closure = false;
-  double epsilon = 0.0;    ///< Ferrari–Canny margin (0 when not force closure).
-  int contact_points = 0;  ///< Contacts used in the force-closure test.
-  double seconds = 0.0;    ///< Wall time of this evaluation.
+  double epsilon = 0.0;  ///< Ferrari–Canny margin (0 when not force closure).
+  double seconds = 0.0;  ///< Wall time of this evaluation.
 };
 
 /// Scores planned grasps against a scene's ground truth (GT meshes, not the noisy cloud):

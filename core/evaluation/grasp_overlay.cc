@@ -1,6 +1,7 @@
 #include "core/evaluation/grasp_overlay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <vector>
 
@@ -36,6 +37,8 @@ cv::Mat JetDepth(const cv::Mat& raw, double scale, const GraspOverlayOptions& op
 // The gripper's part meshes in G at `width`.
 std::vector<TriangleMesh> PartMeshes(const GripperModel& gripper, double width) {
   std::vector<TriangleMesh> parts;
+  parts.reserve(2 + gripper.spec().palm_boxes.size() + gripper.spec().palm_meshes.size() +
+                gripper.spec().wrist_cylinders.size());
   for (int f = 0; f < 2; ++f) {
     parts.push_back(TransformMesh(gripper.spec().fingers[f].body, gripper.FingerOffset(f, width)));
   }
@@ -54,13 +57,22 @@ std::string ShortReason(const std::string& reason) {
 
 }  // namespace
 
-absl::Status DrawGraspOverlay(const GroundTruthScene& scene, const GripperModel& gripper,
-                              const SceneEvaluation& evaluation, const std::string& png_path,
-                              const GraspOverlayOptions& options) {
+absl::Status Validate(const GraspOverlayOptions& options) {
   if (options.line_thickness_px < 1 || options.line_thickness_px > 10) {
     return absl::InvalidArgumentError(
         absl::StrCat("line_thickness_px must be in [1, 10], got ", options.line_thickness_px));
   }
+  if (!std::isfinite(options.near_depth) || !std::isfinite(options.far_depth)) {
+    return absl::InvalidArgumentError(absl::StrCat("near_depth and far_depth must be finite, got ",
+                                                   options.near_depth, " and ", options.far_depth));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status DrawGraspOverlay(const GroundTruthScene& scene, const GripperModel& gripper,
+                              const SceneEvaluation& evaluation, const std::string& png_path,
+                              const GraspOverlayOptions& options) {
+  if (absl::Status valid = Validate(options); !valid.ok()) return valid;
   const CameraDescription& camera = scene.cloud_camera();
   if (camera.depth_png.empty()) {
     return absl::FailedPreconditionError(

@@ -20,6 +20,9 @@ struct GraspOverlayOptions {
   bool labels = true;         ///< Write "index reason" beside each grasp (reason shortened).
 };
 
+/// Checks `options` (kInvalidArgument naming the field and value).
+absl::Status Validate(const GraspOverlayOptions& options);
+
 /// Draws every grasp of `evaluation` over the depth image of the scene's cloud camera (its
 /// depth_png, shown in a jet colormap, no-return pixels black) and writes `png_path`: the outline
 /// of each gripper part (fingers at the planned width, palm, wrist) projected with the camera's

@@ -131,17 +131,21 @@ TEST(GripperCollisionTest, MovingGripperAndObstacleTogetherKeepsTheVerdict) {
 }
 
 TEST(GripperCollisionTest, ConcurrentQueriesAgreeWithSerialOnes) {
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxes;
-  for (int i = 0; i < 64; ++i) boxes.push_back(Cube(0.006, {0.0, -0.03 + 0.001 * i, -0.03}));
-  std::vector<std::vector<int>> serial;
-  for (const auto& box : boxes)
-    serial.push_back(Model().CollidingParts(Eigen::Isometry3d::Identity(), 0.02, *box));
+  constexpr int kBoxes = 64;
+  constexpr int kThreads = 4;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> boxes(kBoxes);
+  std::vector<std::vector<int>> serial(kBoxes);
+  for (int i = 0; i < kBoxes; ++i) {
+    boxes[i] = Cube(0.006, {0.0, -0.03 + 0.001 * i, -0.03});
+    serial[i] = Model().CollidingParts(Eigen::Isometry3d::Identity(), 0.02, *boxes[i]);
+  }
 
-  std::vector<std::vector<int>> parallel(boxes.size());
+  std::vector<std::vector<int>> parallel(kBoxes);
   std::vector<std::thread> threads;
-  for (int t = 0; t < 4; ++t) {
+  threads.reserve(kThreads);
+  for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&, t] {
-      for (size_t i = t; i < boxes.size(); i += 4) {
+      for (int i = t; i < kBoxes; i += kThreads) {
         parallel[i] = Model().CollidingParts(Eigen::Isometry3d::Identity(), 0.02, *boxes[i]);
       }
     });

@@ -34,9 +34,9 @@ CliRun Eval(const std::string& args) {
   return run;
 }
 
-// A scene with a 20 mm shaft and a grasp file: one good grasp, one with the palm in the shaft.
+// A scene with a 20 mm shaft and a grasp file: one good grasp, one driven into the bin floor.
 std::filesystem::path ShaftScene(const std::string& name) {
-  const auto folder = testing::FreshTempDir(name);
+  std::filesystem::path folder = testing::FreshTempDir(name);
   const std::vector<testing::SyntheticObject> objects = {
       testing::CylinderObject("shaft", 0.01, 0.08, {0.0, 0.0, 0.04})};
   testing::WriteSyntheticScene(folder, objects);

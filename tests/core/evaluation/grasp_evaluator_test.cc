@@ -1,5 +1,6 @@
 #include "core/evaluation/grasp_evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -126,6 +127,22 @@ TEST(GraspEvaluatorTest, GroovesCannotSlideOntoTheShaftUnopened) {
   EXPECT_TRUE(v.collision_free);
   EXPECT_EQ(v.reason, "approach_collision:finger:object_1");
   EXPECT_DOUBLE_EQ(v.approach_width, 0.020);
+}
+
+TEST(GraspEvaluatorTest, SolidsWhollyInsideOneAnotherCollide) {
+  // No surfaces cross: a block swallowing the whole gripper, a 2 mm cube inside a finger.
+  const GroundTruthScene block = LoadScene({BoxObject("block", {0.2, 0.15, 0.2}, {0, 0, 0.1})});
+  const GroundTruthScene speck =
+      LoadScene({BoxObject("speck", {0.002, 0.002, 0.002}, {0.0, -0.0115, 0.06})});
+
+  const GraspVerdict buried = Evaluate(block, TopDownGrasp({0.0, 0.0, 0.03}), 0.020);
+  const GraspVerdict pierced = Evaluate(speck, TopDownGrasp({0.0, 0.0, 0.04}), 0.020);
+
+  EXPECT_EQ(buried.reason, "collision:finger:object_1");
+  EXPECT_EQ(std::count_if(buried.hits.begin(), buried.hits.end(),
+                          [](const CollisionHit& h) { return h.phase == CollisionPhase::kGrasp; }),
+            4);  // Both fingers, the palm and the wrist.
+  EXPECT_EQ(pierced.reason, "collision:finger:object_1");
 }
 
 TEST(GraspEvaluatorTest, RejectsAWidthOutsideTheStroke) {

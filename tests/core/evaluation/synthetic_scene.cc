@@ -28,7 +28,8 @@ Eigen::Isometry3d CameraPose() {
 
 void Demand(const absl::Status& status) {
   if (!status.ok()) {
-    std::fprintf(stderr, "synthetic scene: %s\n", std::string(status.message()).c_str());
+    const std::string message(status.message());
+    std::fprintf(stderr, "synthetic scene: %s\n", message.c_str());
     std::abort();
   }
 }
@@ -39,7 +40,7 @@ std::filesystem::path FreshTempDir(const std::string& name) {
   const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string test =
       info != nullptr ? std::string(info->test_suite_name()) + "." + info->name() : "none";
-  const std::filesystem::path dir =
+  std::filesystem::path dir =
       std::filesystem::path(::testing::TempDir()) / ("fitgrasp_eval_" + test) / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
