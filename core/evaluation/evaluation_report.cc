@@ -53,6 +53,7 @@ std::string VerdictJsonLine(const SceneEvaluation& evaluation, int index) {
                   {"contact_area", {v.contact_area[0], v.contact_area[1]}},
                   {"contact_samples", {v.finger_samples[0], v.finger_samples[1]}},
                   {"fit_error", Number(v.fit_error)},
+                  {"penetration", v.penetration},
                   {"force_closure", v.force_closure},
                   {"epsilon", v.epsilon},
                   {"contact_points", v.contact_points},

@@ -18,6 +18,9 @@ namespace {
 
 // Widths within this of the gripper's range count as in range (printing round-off).
 constexpr double kWidthSlack = 1e-9;
+// How deep below an object's surface contact-face samples are looked for (GraspVerdict::
+// penetration saturates here).
+constexpr double kPenetrationProbe = 0.005;
 
 absl::Status Positive(double value, const char* field) {
   if (!(value > 0.0) || !std::isfinite(value)) {
@@ -39,6 +42,12 @@ struct Touch {
   double signed_distance = 0.0;
   Eigen::Vector3d p_WC = Eigen::Vector3d::Zero();  // Closest point on the object.
   Eigen::Vector3d n_W = Eigen::Vector3d::Zero();   // Object's outward normal there.
+};
+
+// One finger's touching samples, and how deep its contact faces sink into any object.
+struct FingerTouches {
+  std::vector<Touch> touches;
+  double penetration = 0.0;
 };
 
 // Indices of up to `count` of `points` (3xN) spread out by farthest-point sampling, starting
@@ -129,8 +138,8 @@ class GraspEvaluator::Impl {
   absl::Status MeasureContacts(const GroundTruthScene& scene, GraspVerdict* verdict) const;
 
   // Touching samples of finger `f` at (X_WG, width), one per sample that touches an object.
-  std::vector<Touch> Touches(const GroundTruthScene& scene, const Eigen::Isometry3d& X_WG,
-                             double width, int f) const;
+  FingerTouches Touches(const GroundTruthScene& scene, const Eigen::Isometry3d& X_WG, double width,
+                        int f) const;
 
   // Sweeps back along −z_G at the open width, then closes the jaws; appends the hits of the
   // first colliding pose of each sweep.
@@ -202,16 +211,17 @@ void GraspEvaluator::Impl::CheckApproach(const GroundTruthScene& scene,
   }
 }
 
-std::vector<Touch> GraspEvaluator::Impl::Touches(const GroundTruthScene& scene,
-                                                 const Eigen::Isometry3d& X_WG, double width,
-                                                 int f) const {
+FingerTouches GraspEvaluator::Impl::Touches(const GroundTruthScene& scene,
+                                            const Eigen::Isometry3d& X_WG, double width,
+                                            int f) const {
   const Eigen::Isometry3d X_WF = X_WG * gripper.FingerOffset(f, width);
   const Eigen::Matrix3Xd p_WS = X_WF * p_GS[f];
   const Eigen::Matrix3Xd n_WS = X_WF.linear() * n_GS[f];
   Eigen::AlignedBox3d samples_W(p_WS.rowwise().minCoeff(), p_WS.rowwise().maxCoeff());
   const double tolerance = options.contact_tolerance;
-  samples_W.min().array() -= tolerance;
-  samples_W.max().array() += tolerance;
+  const double probe = std::max(tolerance, kPenetrationProbe);
+  samples_W.min().array() -= probe;
+  samples_W.max().array() += probe;
   std::vector<int> candidates;
   for (int i = 0; i < scene.num_obstacles(); ++i) {
     if (!scene.obstacle(i).is_bin && scene.obstacle(i).bounds_W.intersects(samples_W)) {
@@ -219,14 +229,16 @@ std::vector<Touch> GraspEvaluator::Impl::Touches(const GroundTruthScene& scene,
     }
   }
   const double min_cosine = std::cos(options.max_normal_angle);
-  std::vector<Touch> touches;
+  FingerTouches result;
   for (int k = 0; k < p_WS.cols(); ++k) {
     Touch best;
     for (int i : candidates) {
       const Eigen::Isometry3d& X_WO = scene.obstacle(i).X_WO;
       const std::optional<SurfacePoint> s =
-          scene.surface(i).ClosestWithin(X_WO.inverse() * p_WS.col(k), tolerance);
+          scene.surface(i).ClosestWithin(X_WO.inverse() * p_WS.col(k), probe);
       if (!s.has_value()) continue;
+      result.penetration = std::max(result.penetration, -s->signed_distance);
+      if (std::abs(s->signed_distance) > tolerance) continue;
       const Eigen::Vector3d n_W = X_WO.linear() * s->n_M;
       if (-n_WS.col(k).dot(n_W) < min_cosine) continue;
       if (best.obstacle >= 0 && std::abs(s->signed_distance) >= std::abs(best.signed_distance)) {
@@ -234,9 +246,9 @@ std::vector<Touch> GraspEvaluator::Impl::Touches(const GroundTruthScene& scene,
       }
       best = {i, s->signed_distance, X_WO * s->p_MC, n_W};
     }
-    if (best.obstacle >= 0) touches.push_back(best);
+    if (best.obstacle >= 0) result.touches.push_back(best);
   }
-  return touches;
+  return result;
 }
 
 absl::Status GraspEvaluator::Impl::MeasureContacts(const GroundTruthScene& scene,
@@ -244,7 +256,9 @@ absl::Status GraspEvaluator::Impl::MeasureContacts(const GroundTruthScene& scene
   std::array<std::vector<Touch>, 2> touches;
   std::array<std::map<int, int>, 2> counts;  // Obstacle -> touching samples, per finger.
   for (int f = 0; f < 2; ++f) {
-    touches[f] = Touches(scene, verdict->X_WG, verdict->width, f);
+    FingerTouches finger = Touches(scene, verdict->X_WG, verdict->width, f);
+    touches[f] = std::move(finger.touches);
+    verdict->penetration = std::max(verdict->penetration, finger.penetration);
     for (const Touch& t : touches[f]) ++counts[f][t.obstacle];
     int most = 0;
     for (const auto& [obstacle, count] : counts[f]) {

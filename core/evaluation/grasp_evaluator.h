@@ -108,6 +108,9 @@ struct GraspVerdict {
   /// RMS distance of the touching samples of both fingers to `object`'s surface, m (NaN when
   /// no object is touched by both).
   double fit_error = std::numeric_limits<double>::quiet_NaN();
+  /// How deep the contact faces sink into any object at the planned width, m (0 = nowhere;
+  /// saturates at 5 mm). Above the gripper's contact_allowance the fit was too narrow.
+  double penetration = 0.0;
   double epsilon = 0.0;  ///< Ferrari–Canny margin (0 when not force closure).
   double seconds = 0.0;  ///< Wall time of this evaluation.
 };
