@@ -6,3 +6,4 @@ function(fitgrasp_add_benchmark name)
 endfunction()
 
 fitgrasp_add_benchmark(isf_benchmark fitgrasp_fitting)
+fitgrasp_add_benchmark(planner_benchmark fitgrasp_planning fitgrasp_sim)

@@ -13,18 +13,19 @@ sim="$build/tools/fitgrasp-sim"
 plan="$build/tools/fitgrasp"
 eval="$build/tools/fitgrasp-eval"
 mkdir -p "$out"
-ids=$("$sim" --list-objects --json | python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))')
+# PARTS="id1 id2 ..." restricts the run to those library parts.
+ids="${PARTS:-$("$sim" --list-objects --json | python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))')}"
 total_parts=0; parts_ok=0; total_grasps=0; total_pass=0
 printf '%-28s %7s %7s %9s\n' part planned passed plan_ms
 for id in $ids; do
   dir="$out/$id"
   [ -f "$dir/scene.json" ] || "$sim" --out "$dir" --ids "$id" --objects 1 --seed 11 --quiet
-  "$plan" plan --scene "$dir" --json --quiet "${extra[@]}" > "$dir/grasps.jsonl"
+  "$plan" plan --scene "$dir" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
   planned=$(grep -c '"position"' "$dir/grasps.jsonl" || true)
   ms=$(tail -1 "$dir/grasps.jsonl" | python3 -c 'import json,sys; print(int(json.load(sys.stdin)["summary"]["plan_ms"]))')
   passed=0
   if [ "$planned" -gt 0 ]; then
-    passed=$("$eval" --scene "$dir" --grasps "$dir/grasps.jsonl" --json | python3 -c '
+    passed=$("$eval" --scene "$dir" --grasps "$dir/grasps.jsonl" ${EVAL_GRIPPER:+--gripper "$EVAL_GRIPPER"} --json | python3 -c '
 import json,sys
 n=0
 for line in sys.stdin:

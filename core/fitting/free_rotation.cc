@@ -59,14 +59,9 @@ absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const S
   Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
   turn.linear() = Eigen::AngleAxisd(theta, free->axis).toRotationMatrix();
   turn.translation() = free->point - turn.linear() * free->point;
-  // About a truly free axis the turn keeps the fit: score the turned pose as it is (levels = 1,
-  // one iteration), and polish with level-0 ISF only if the error grew.
-  IsfOptions score = isf;
-  score.levels = 1;
-  score.max_iterations = 1;
-  score.ipfo.max_rounds = 1;
-  auto aligned = RunIsf(gripper, scene, turn * fit.X_CG, fit.width, score);
-  if (!aligned.ok()) return aligned.status();
+  // About a truly free axis the turn keeps the fit: score the turned pose as it is, and polish
+  // with level-0 ISF only if the error grew.
+  absl::StatusOr<IsfResult> aligned = EvaluateFit(gripper, scene, turn * fit.X_CG, fit.width, isf);
   if (!aligned->ok() || aligned->fit_error > options.max_error_growth * fit.fit_error + 1e-12) {
     IsfOptions polish = isf;
     polish.levels = 1;

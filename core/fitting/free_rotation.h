@@ -26,7 +26,9 @@ std::optional<FreeRotation> FindFreeRotation(const Correspondences& c, double ma
 
 /// Options for AlignFreeRotation.
 struct FreeRotationOptions {
-  double max_ratio = 0.06;  ///< What counts as free (see FindFreeRotation).
+  /// What counts as free (see FindFreeRotation). Sensor noise stiffens a free rotation: a
+  /// 20 mm shaft in the 20 mm groove measured 0.06–0.13 on a simulated stereo cloud.
+  double max_ratio = 0.15;
   /// Accept the aligned fit only if its fit error is at most this factor of the original's.
   double max_error_growth = 1.5;
   int polish_iterations = 40;  ///< Level-0 ISF iterations after the turn.

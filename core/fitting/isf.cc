@@ -34,7 +34,46 @@ IsfOutcome OutcomeOf(MatchStatus status) {
   return IsfOutcome::kConverged;
 }
 
+// Fills the pose, width, contact and error fields of `result` from level-0 pairs at that pose;
+// sets a failure outcome when the pairs are not usable.
+void ScoreFit(const GripperModel& gripper, const Correspondences& pairs,
+              const Eigen::Isometry3d& X_CG, double width, const IsfOptions& options,
+              IsfResult* result) {
+  result->X_CG = X_CG;
+  result->width = width;
+  const double span = gripper.max_width() - gripper.min_width();
+  result->width_at_limit = width <= gripper.min_width() + 1e-9 * span + 1e-12 ||
+                           width >= gripper.max_width() - 1e-9 * span - 1e-12;
+  result->correspondences = pairs.per_finger;
+  result->touching = pairs.touching;
+  result->coverage = static_cast<double>(pairs.touching[0] + pairs.touching[1]) /
+                     gripper.contact_samples(0).size();
+  if (pairs.status != MatchStatus::kOk) {
+    result->outcome = OutcomeOf(pairs.status);
+    result->reason = absl::StrCat("final pose: ", IsfOutcomeName(result->outcome));
+    return;
+  }
+  double e_plane = 0.0;
+  const double e = FittingError(pairs, options.ipfo.alpha, &e_plane);
+  const double n = pairs.size();
+  result->fit_error = e / n;
+  result->point_to_plane_rms = std::sqrt(e_plane / n);
+  result->point_rms = std::sqrt((pairs.p - pairs.q).squaredNorm() / n);
+  result->normal_error = (1.0 + (pairs.n_f.cwiseProduct(pairs.n_q)).colwise().sum().array()).mean();
+}
+
 }  // namespace
+
+IsfResult EvaluateFit(const GripperModel& gripper, const ScenePyramid& scene,
+                      const Eigen::Isometry3d& X_CG, double width, const IsfOptions& options) {
+  Eigen::Matrix3Xd p_C, n_C;
+  PoseSamples(gripper, 0, X_CG, width, &p_C, &n_C);
+  const Correspondences pairs = MatchCorrespondences(p_C, n_C, gripper.contact_samples(0).side,
+                                                     scene.level(0), options.correspondence);
+  IsfResult result;
+  ScoreFit(gripper, pairs, X_CG, width, options, &result);
+  return result;
+}
 
 absl::Status Validate(const IsfOptions& o) {
   if (o.levels < 1 || o.levels > 8) {
@@ -155,29 +194,8 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
     pairs = MatchCorrespondences(p_C, n_C, gripper.contact_samples(0).side, scene.level(0),
                                  options.correspondence);
   }
-  const Correspondences& final_pairs = pairs;
-  result.X_CG = X_CG;
-  result.width = width;
-  const double span = gripper.max_width() - gripper.min_width();
-  result.width_at_limit = width <= gripper.min_width() + 1e-9 * span + 1e-12 ||
-                          width >= gripper.max_width() - 1e-9 * span - 1e-12;
-  result.correspondences = final_pairs.per_finger;
-  result.touching = final_pairs.touching;
-  result.coverage = static_cast<double>(final_pairs.touching[0] + final_pairs.touching[1]) /
-                    gripper.contact_samples(0).size();
-  if (final_pairs.status != MatchStatus::kOk) {
-    result.outcome = OutcomeOf(final_pairs.status);
-    result.reason = absl::StrCat("final pose: ", IsfOutcomeName(result.outcome));
-    return result;
-  }
-  double e_plane = 0.0;
-  const double e = FittingError(final_pairs, options.ipfo.alpha, &e_plane);
-  const double n = final_pairs.size();
-  result.fit_error = e / n;
-  result.point_to_plane_rms = std::sqrt(e_plane / n);
-  result.point_rms = std::sqrt((final_pairs.p - final_pairs.q).squaredNorm() / n);
-  result.normal_error =
-      (1.0 + (final_pairs.n_f.cwiseProduct(final_pairs.n_q)).colwise().sum().array()).mean();
+  ScoreFit(gripper, pairs, X_CG, width, options, &result);
+  if (result.outcome != IsfOutcome::kConverged) return result;
   if (hit_limit) {
     result.outcome = IsfOutcome::kIterationLimit;
     result.reason = "a pyramid level reached its iteration limit before η settled";

@@ -102,6 +102,8 @@ absl::StatusOr<GripperModel> GripperModel::Create(GripperSpec spec,
     dense[f] = *std::move(sampled);
   }
   GripperModel model;
+  model.fingertip_extent_ = std::max(spec.fingers[0].body.vertices.row(2).maxCoeff(),
+                                     spec.fingers[1].body.vertices.row(2).maxCoeff());
   model.spec_ = std::move(spec);
   for (int level = 0; level < options.pyramid_levels; ++level) {
     const double voxel = model.spec_.contact_spacing * std::pow(std::numbers::sqrt2, level);

@@ -44,6 +44,9 @@ class GripperModel {
   double max_width() const { return spec_.max_width; }
   double initial_width() const { return spec_.initial_width; }
   int num_levels() const { return static_cast<int>(levels_.size()); }
+  /// How far the fingertips reach beyond the origin along the approach (+z_G), metres: the
+  /// largest z of a finger body vertex.
+  double fingertip_extent() const { return fingertip_extent_; }
 
   /// Contact samples at `level` (0 = finest), at the reference width.
   const ContactSamples& contact_samples(int level) const { return levels_.at(level); }
@@ -62,6 +65,7 @@ class GripperModel {
   GripperModel() = default;
   GripperSpec spec_;
   std::vector<ContactSamples> levels_;
+  double fingertip_extent_ = 0.0;
 };
 
 /// A closed box mesh (12 triangles, outward normals) of `box`, in G.

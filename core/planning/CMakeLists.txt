@@ -10,4 +10,5 @@ fitgrasp_add_library(fitgrasp_planning
     kmeans.cc
     mesh_volume.cc
     planning_scene.cc
+    side_completion.cc
   PUBLIC_DEPS fitgrasp_fitting fitgrasp_common)

@@ -1,5 +1,6 @@
 #include "core/planning/baseline_explorer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,7 +11,7 @@
 namespace fitgrasp {
 
 absl::Status BaselineExplorer::Start(const PlanningScene& scene, double start_width,
-                                     uint64_t seed) {
+                                     double fingertip_extent, uint64_t seed) {
   if (options_.clusters < 1) {
     return absl::InvalidArgumentError(
         absl::StrCat("explorer.clusters must be >= 1, got ", options_.clusters));
@@ -20,6 +21,16 @@ absl::Status BaselineExplorer::Start(const PlanningScene& scene, double start_wi
       KMeans(region.points, options_.clusters, seed, options_.kmeans_iterations);
   anchors_.clear();
   principal_axes_.clear();
+  depths_.clear();
+  members_.assign(static_cast<size_t>(km.centers.cols()), {});
+  for (int i = 0; i < region.size(); ++i) {
+    members_[static_cast<size_t>(km.assignment[static_cast<size_t>(i)])].push_back(i);
+  }
+  std::erase_if(members_, [](const std::vector<int>& m) { return m.empty(); });
+  region_ = &region;
+  floor_ = scene.support_plane();
+  sensor_C_ = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
+  fingertip_extent_ = fingertip_extent;
   for (Eigen::Index c = 0; c < km.centers.cols(); ++c) {
     if (km.sizes[static_cast<size_t>(c)] == 0) continue;
     // Snap the centre to the nearest region point: a centroid of a curved patch can float in air.
@@ -36,6 +47,7 @@ absl::Status BaselineExplorer::Start(const PlanningScene& scene, double start_wi
     anchors_.push_back(region.points.col(best));
     principal_axes_.push_back(
         PrincipalAxis(region.points, anchors_.back(), options_.pose.neighbourhood_radius));
+    depths_.push_back(DepthAt(anchors_.back()));
   }
   pulls_.assign(anchors_.size(), 0);
   pending_.assign(anchors_.size(), 0);
@@ -45,6 +57,15 @@ absl::Status BaselineExplorer::Start(const PlanningScene& scene, double start_wi
   width_ = start_width;
   rng_.seed(seed ^ 0x9e3779b97f4a7c15ULL);
   return absl::OkStatus();
+}
+
+double BaselineExplorer::DepthAt(const Eigen::Vector3d& p_C) const {
+  if (!floor_) return options_.pose.depth;
+  // Height above the floor, measured toward the sensor.
+  const double side = floor_->normal.dot(sensor_C_) + floor_->offset >= 0.0 ? 1.0 : -1.0;
+  const double h = side * (floor_->normal.dot(p_C) + floor_->offset);
+  if (h <= 0.0) return options_.pose.depth;
+  return h - std::max(0.5 * h, fingertip_extent_ + options_.pose.floor_clearance);
 }
 
 double BaselineExplorer::mean_regret(int arm) const {
@@ -83,8 +104,22 @@ std::vector<Seed> BaselineExplorer::Propose(int n) {
     s.region = arm;
     s.width = width_;
     const std::array<uint64_t, 4> bits = {rng_(), rng_(), rng_(), rng_()};
-    s.X_CG = SampleSeedPose(anchors_[static_cast<size_t>(arm)], options_.pose, bits,
-                            principal_axes_[static_cast<size_t>(arm)]);
+    const uint64_t pick = rng_();
+    const size_t k = static_cast<size_t>(arm);
+    SeedPoseOptions pose = options_.pose;
+    if (options_.sample_members && pulls_[k] + pending_[k] > 1) {
+      // Later pulls start at a random point of the centre's cluster: ISF leaves a part's free
+      // directions (along a shaft, around a ring) where it started, so one start point per
+      // region would give the same grasp again and again.
+      const std::vector<int>& m = members_[k];
+      const Eigen::Vector3d p = region_->points.col(m[pick % m.size()]);
+      pose.depth = DepthAt(p);
+      s.X_CG = SampleSeedPose(
+          p, pose, bits, PrincipalAxis(region_->points, p, options_.pose.neighbourhood_radius));
+    } else {
+      pose.depth = depths_[k];
+      s.X_CG = SampleSeedPose(anchors_[k], pose, bits, principal_axes_[k]);
+    }
     seeds.push_back(s);
   }
   return seeds;

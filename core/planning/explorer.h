@@ -34,7 +34,12 @@ struct SeedPoseOptions {
   /// Approach axis in the cloud frame: the bin's "down" (a camera looking into the bin: +z).
   Eigen::Vector3d approach_axis_C = Eigen::Vector3d::UnitZ();
   double cone_half_angle = 0.5235987755982988;  ///< rad (30°): approach sampled inside this cone.
-  double depth = 0.010;  ///< The start origin is pushed this far along the approach, metres.
+  /// The start origin is pushed this far along the approach, metres, when the scene has no
+  /// support plane. With one (the bin floor), a seed on a point h above the floor starts at
+  /// max(h/2, fingertip_extent + floor_clearance) above it: a round part's axis, or just high
+  /// enough for the fingertips to clear the floor beside a flat part.
+  double depth = 0.010;
+  double floor_clearance = 0.0015;  ///< Metres.
   SeedRoll roll = SeedRoll::kPrincipalAxis;
   double roll_jitter = 0.3490658503988659;  ///< rad (20°), uniform ± around the principal roll.
   double neighbourhood_radius = 0.015;      ///< Metres, for the principal axis.
@@ -60,8 +65,10 @@ class Explorer {
  public:
   virtual ~Explorer() = default;
   virtual std::string name() const = 0;
-  /// Called once per request, before any Propose.
-  virtual absl::Status Start(const PlanningScene& scene, double start_width, uint64_t seed) = 0;
+  /// Called once per request, before any Propose: the prepared scene, the gripper's start width
+  /// (d0) and fingertip extent (GripperModel::fingertip_extent), and the request's seed.
+  virtual absl::Status Start(const PlanningScene& scene, double start_width,
+                             double fingertip_extent, uint64_t seed) = 0;
   /// Up to `n` next seeds (fewer, or none, when the explorer is exhausted).
   virtual std::vector<Seed> Propose(int n) = 0;
   /// Outcome of a proposed seed: regret in [0, 1] (0 = ideal grasp, 1 = ISF lost the surface).

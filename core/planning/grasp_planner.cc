@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "absl/strings/str_cat.h"
@@ -32,6 +33,47 @@ double Regret(double fit_term, bool collision, bool unreachable) {
       0.5 * fit_term + 0.3 * (collision ? 1.0 : 0.0) + 0.2 * (unreachable ? 1.0 : 0.0), 0.0, 1.0);
 }
 
+// Height of the finger bodies' lowest vertex above the support plane (measured toward the sensor).
+double LowestFingertipHeight(const GripperModel& gripper, const PlanningScene& scene,
+                             const Eigen::Isometry3d& X_CG, double width) {
+  const PlaneFit& floor = *scene.support_plane();
+  const Eigen::Vector3d sensor = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
+  const double side = floor.normal.dot(sensor) + floor.offset >= 0.0 ? 1.0 : -1.0;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int f = 0; f < 2; ++f) {
+    const Eigen::Isometry3d X = X_CG * gripper.FingerOffset(f, width);
+    const TriangleMesh& body = gripper.spec().fingers[static_cast<size_t>(f)].body;
+    for (int v = 0; v < body.num_vertices(); ++v) {
+      const Eigen::Vector3d p = X * Eigen::Vector3d(body.vertices.col(v));
+      lowest = std::min(lowest, side * (floor.normal.dot(p) + floor.offset));
+    }
+  }
+  return lowest;
+}
+
+// Backs a fit off along its approach until the fingertips clear the floor, and re-scores it.
+absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const PlanningScene& scene,
+                                           const IsfResult& fit, const PlannerOptions& o) {
+  const double deficit =
+      o.floor_clearance - LowestFingertipHeight(gripper, scene, fit.X_CG, fit.width);
+  if (deficit <= 0.0) return fit;
+  const PlaneFit& floor = *scene.support_plane();
+  const Eigen::Vector3d sensor = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
+  const Eigen::Vector3d up =
+      (floor.normal.dot(sensor) + floor.offset >= 0.0 ? 1.0 : -1.0) * floor.normal;
+  const Eigen::Vector3d z = fit.X_CG.linear().col(2);
+  const double rise = -z.dot(up);  // Height gained per metre backed off along −z_G.
+  if (rise < 0.2 || deficit / rise > o.max_floor_lift) return fit;
+  Eigen::Isometry3d lifted = fit.X_CG;
+  lifted.translation() -= (deficit / rise) * z;
+  IsfResult scored = EvaluateFit(gripper, scene.pyramid(), lifted, fit.width, o.isf);
+  if (!scored.ok()) return fit;
+  scored.iterations_per_level = fit.iterations_per_level;
+  scored.total_iterations = fit.total_iterations;
+  scored.ipfo_rounds = fit.ipfo_rounds;
+  return scored;
+}
+
 SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolume& collision,
                         const PlanningScene& scene, const PlannerOptions& o, const Seed& seed) {
   SeedEvaluation e;
@@ -39,6 +81,9 @@ SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolum
   if (fit.ok() && fit->ok() && o.align_free_rotation) {
     fit = AlignFreeRotation(gripper, scene.pyramid(), *fit, o.explorer.pose.approach_axis_C, o.isf,
                             o.free_rotation);
+  }
+  if (fit.ok() && fit->ok() && o.max_floor_lift > 0.0 && scene.support_plane()) {
+    fit = LiftClearOfFloor(gripper, scene, *fit, o);
   }
   if (!fit.ok() || !fit->ok()) {
     e.reason = fit.ok() ? absl::StrCat("isf:", IsfOutcomeName(fit->outcome)) : "isf:error";
@@ -102,7 +147,7 @@ SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolum
       scene.obstacles().Check(collision, fit->X_CG, fit->width, collision_options);
   if (!verdict.collision_free) {
     g.collision_free = false;
-    e.reason = absl::StrCat("collision:", verdict.phase);
+    e.reason = absl::StrCat("collision:", verdict.phase, ":", verdict.part);
     e.regret = Regret(fit_term, true, false);
     return e;
   }
@@ -175,8 +220,11 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
                                               const GraspCallback& on_grasp,
                                               const PlanControl& control,
                                               Explorer* explorer) const {
-  const PlannerOptions& o = request.options;
-  FITGRASP_RETURN_IF_ERROR(Validate(o));
+  FITGRASP_RETURN_IF_ERROR(Validate(request.options));
+  PlannerOptions o = request.options;
+  if (request.bin && o.approach_from_bin) {
+    o.explorer.pose.approach_axis_C = -request.bin->X_CB.linear().col(2);
+  }
   Clock::time_point deadline = control.start + std::chrono::duration_cast<Clock::duration>(
                                                    std::chrono::duration<double>(o.time_budget_s));
   if (control.deadline) deadline = std::min(deadline, *control.deadline);
@@ -188,7 +236,8 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   if (cancelled()) return absl::CancelledError("plan cancelled while preparing the scene");
   BaselineExplorer baseline(o.explorer);
   Explorer* ex = explorer != nullptr ? explorer : &baseline;
-  FITGRASP_RETURN_IF_ERROR(ex->Start(scene, gripper.initial_width(), request.seed));
+  FITGRASP_RETURN_IF_ERROR(
+      ex->Start(scene, gripper.initial_width(), gripper.fingertip_extent(), request.seed));
 
   PlanResult result;
   result.explorer = ex->name();

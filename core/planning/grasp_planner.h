@@ -50,13 +50,22 @@ struct PlannerOptions {
   /// Turn fits with a free rotation (round parts in grooves) toward the approach axis
   /// (AlignFreeRotation) before checking them.
   bool align_free_rotation = true;
+  /// Past the paper: ISF ignores the floor, so a fit can put the fingertips into it. With a
+  /// support plane, a fit whose fingertips come closer than floor_clearance to it is backed off
+  /// along its approach (at most max_floor_lift) and scored where it then stands.
+  double floor_clearance = 0.0015;  ///< Metres.
+  double max_floor_lift = 0.006;    ///< Metres; 0 disables the lift.
   FreeRotationOptions free_rotation = {};
   /// The contact allowance of the collision test grows to this many times the fit's
-  /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance).
-  double noise_allowance_factor = 3.0;
+  /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a
+  /// 20 mm shaft on a stereo cloud (σ ≈ 0.6 mm) lost 85 of 200 fits to its own noisy points.
+  double noise_allowance_factor = 5.0;
   /// Diminishing returns per region: each grasp a region (k-means cluster) has already given
   /// adds this to the regret of its later accepted grasps, so sampling spreads over parts.
   double region_saturation = 0.1;
+  /// With a bin model, approach along the bin's downward direction (−z_B in C) instead of
+  /// explorer.pose.approach_axis_C: cameras are rarely mounted looking straight down.
+  bool approach_from_bin = true;
   BaselineExplorerOptions explorer = {};
   IsfOptions isf = {};
   CollisionCheckOptions collision = {};

@@ -89,7 +89,14 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   }
   std::optional<PlaneFit> plane;
   PointCloud seed_region = region;
-  if (options.exclude_support_plane) {
+  if (bin) {
+    // The bin floor is the support plane; the region (above the floor by the wall margin)
+    // already holds no floor point.
+    PlaneFit floor;
+    floor.normal = bin->X_CB.linear().col(2);
+    floor.offset = -floor.normal.dot(bin->X_CB.translation());
+    plane = floor;
+  } else if (options.exclude_support_plane) {
     // Fit on a thinned copy (RANSAC is quadratic in density), take inliers from the full region.
     const Eigen::Matrix3Xd coarse = VoxelThin(region, options.support_plane_voxel).points;
     plane = FindDominantPlane(coarse, options.support_plane);
@@ -103,6 +110,25 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
       }
       // A region that is all plane (an empty table) keeps its points: seeds there fail honestly.
       if (keep.size() >= 10) seed_region = SelectPoints(region, keep);
+    }
+  }
+  // Hidden vertical sides below sharp edges become part of the surface and the obstacles.
+  int virtual_points = 0;
+  if (plane && options.side_completion.enabled) {
+    region.sensor_origin = cloud.sensor_origin;
+    const PointCloud walls = CompleteOccludedSides(region, *plane, options.side_completion);
+    virtual_points = walls.size();
+    if (virtual_points > 0) {
+      const int n = cloud.size();
+      cloud.points.conservativeResize(3, n + virtual_points);
+      cloud.points.rightCols(virtual_points) = walls.points;
+      cloud.normals.conservativeResize(3, n + virtual_points);
+      cloud.normals.rightCols(virtual_points) = walls.normals;
+      if (cloud.has_labels() || static_cast<int>(cloud.labels.size()) == n) {
+        cloud.labels.insert(cloud.labels.end(), walls.labels.begin(), walls.labels.end());
+      }
+      cloud.width = cloud.size();
+      cloud.height = 1;
     }
   }
   times.region_ms = lap();
@@ -124,6 +150,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   scene.seed_region_ = std::move(seed_region);
   scene.support_plane_ = std::move(plane);
   scene.input_points_ = cloud_C.size();
+  scene.virtual_points_ = virtual_points;
   scene.estimated_normals_ = estimated;
   times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   scene.times_ = times;

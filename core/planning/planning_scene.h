@@ -11,6 +11,7 @@
 #include "core/geometry/point_cloud.h"
 #include "core/planning/bin_model.h"
 #include "core/planning/grasp_collision_checker.h"
+#include "core/planning/side_completion.h"
 
 namespace fitgrasp {
 
@@ -34,13 +35,16 @@ struct ScenePreparationOptions {
   /// inner walls and above the floor, and at most `bin_height_margin` above the rim. Metres.
   double bin_wall_margin = 0.003;
   double bin_height_margin = 0.10;
+  /// Virtual walls below the sharp edges of parts (see CompleteOccludedSides), added to the
+  /// fitting surface and the obstacles. Needs the support plane.
+  SideCompletionOptions side_completion = {};
 };
 
 /// Where the preparation of a scene spent its time, milliseconds.
 struct ScenePreparationTimes {
   double thin_ms = 0.0;
   double normals_ms = 0.0;
-  double region_ms = 0.0;  ///< ROI / bin crop and support-plane removal.
+  double region_ms = 0.0;  ///< ROI / bin crop, support-plane removal and side completion.
   double index_ms = 0.0;   ///< ISF pyramid (k-d trees).
   double obstacles_ms = 0.0;
   double total_ms = 0.0;
@@ -67,7 +71,8 @@ class PlanningScene {
   const PointCloud& region() const { return region_; }
   /// The region without the support plane (when found and excluded): where seeds are drawn.
   const PointCloud& seed_region() const { return seed_region_; }
-  /// The support plane that was left out of seeding, if any.
+  /// The support plane: the bin floor with a bin model, else the dominant plane (left out of
+  /// seeding) when one was found.
   const std::optional<PlaneFit>& support_plane() const { return support_plane_; }
   const std::optional<AlignedBox>& roi() const { return roi_; }
   /// True when `p_C` may hold a seed or a grasp point: inside the ROI (if any) and inside the bin
@@ -76,6 +81,8 @@ class PlanningScene {
   const ScenePyramid& pyramid() const { return pyramid_; }
   const SceneCollisionChecker& obstacles() const { return obstacles_; }
   int input_points() const { return input_points_; }
+  /// Virtual points added below sharp edges (part of cloud(), at its end).
+  int virtual_points() const { return virtual_points_; }
   double prepare_ms() const { return times_.total_ms; }
   const ScenePreparationTimes& times() const { return times_; }
   bool estimated_normals() const { return estimated_normals_; }
@@ -95,6 +102,7 @@ class PlanningScene {
   ScenePyramid pyramid_;
   SceneCollisionChecker obstacles_;
   int input_points_ = 0;
+  int virtual_points_ = 0;
   std::optional<BinModel> bin_;
   double bin_wall_margin_ = 0.0;
   double bin_height_margin_ = 0.0;

@@ -1,3 +1,4 @@
 fitgrasp_add_test(grasp_planner_test DEPS fitgrasp_planning)
 fitgrasp_add_test(grasp_collision_checker_test DEPS fitgrasp_planning)
 fitgrasp_add_test(planner_overrides_test DEPS fitgrasp_planning)
+fitgrasp_add_test(side_completion_test DEPS fitgrasp_planning)

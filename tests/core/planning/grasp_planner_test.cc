@@ -43,6 +43,30 @@ TEST(GraspPlannerTest, FindsCollisionFreeGraspsOnAShaftLyingOnATable) {
   }
 }
 
+TEST(GraspPlannerTest, WithABinModelGraspsApproachAlongTheBinsDownAxis) {
+  // The same shaft seen by a camera tilted 25° about x: the bin's "down" is not the camera's +z.
+  const Eigen::Isometry3d X_CW = testing::Pose({0.0, 0.03, 0.02}, {0.4363323129985824, 0, 0});
+  PlanRequest request = ShaftRequest();
+  request.cloud.points = X_CW * request.cloud.points;  // Columns: X_CW applied per point.
+  request.cloud.normals = X_CW.linear() * request.cloud.normals;
+  request.cloud.sensor_origin = X_CW * Eigen::Vector3d::Zero();
+  BinModel bin;
+  bin.inner_size = {0.25, 0.25};
+  // Bin frame: floor at the table (z = 0.5 in the untilted camera frame), +z_B toward the camera.
+  bin.X_CB = X_CW * testing::Pose({0.0, 0.0, 0.5}, {M_PI, 0, 0});
+  request.bin = bin;
+  const Eigen::Vector3d down_C = -bin.X_CB.linear().col(2);
+  const GraspPlanner planner;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  ASSERT_GE(result->grasps.size(), 1u) << result->no_grasp_reason;
+  for (const GraspCandidate& g : result->grasps) {
+    EXPECT_GT(g.approach_C.dot(down_C), std::cos(0.15)) << "approach " << g.approach_C.transpose();
+  }
+}
+
 TEST(GraspPlannerTest, SameSeedGivesTheSameGraspsWithOrWithoutAPool) {
   ThreadPool pool(2);
   const GraspPlanner pooled(&pool);

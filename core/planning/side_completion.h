@@ -1,0 +1,43 @@
+#pragma once
+
+#include <numbers>
+
+#include "core/geometry/plane_segmentation.h"
+#include "core/geometry/point_cloud.h"
+
+namespace fitgrasp {
+
+/// Options of CompleteOccludedSides.
+struct SideCompletionOptions {
+  /// Off by default: on simulated single-part bins it made grasps fail the ground-truth check
+  /// more often (hex bar: 3 of 10 pass with it, 9 of 10 without).
+  bool enabled = false;
+  /// Height-map cell on the support plane, metres: coarser than the point spacing, or sampling
+  /// holes in a top face look like cliffs.
+  double cell = 0.002;
+  double min_step = 0.003;  ///< A height drop at least this tall gets a wall, metres.
+  double spacing = 0.0015;  ///< Spacing of the virtual points down a wall, metres.
+  /// An edge is sharp (its hidden side likely a vertical wall) when the normal of its top
+  /// point is within this angle of "up"; silhouettes of round parts (normals already near
+  /// horizontal) get no wall, since their hidden surface curves back in.
+  double max_edge_tilt = std::numbers::pi / 6.0;  // 30°
+  /// Beyond an edge, the wall goes down to the highest level seen within this many cells (the
+  /// floor when none is seen). The cell right beyond must be empty or at least min_step lower:
+  /// a cliff, not a curved surface falling away.
+  int look_ahead_cells = 4;
+};
+
+/// Label of the virtual points in the returned cloud.
+inline constexpr int32_t kVirtualPointLabel = -2;
+
+/// Past the paper: seen from above, a bin is a height field over its support plane, and the
+/// vertical sides of parts are grazing to every camera, so they are missing from the cloud (yet
+/// the fingers close on exactly those sides). Where a visible top face ends at a sharp edge
+/// above a drop of at least min_step, adds virtual points down the hidden side to the lower
+/// level (the floor when nothing lower is seen), normals horizontal and outward. Input: points
+/// with normals in C; `plane` the support plane (its normal is taken toward the sensor origin,
+/// default the frame origin). Returns only the virtual points (label kVirtualPointLabel).
+PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
+                                 const SideCompletionOptions& options = {});
+
+}  // namespace fitgrasp
