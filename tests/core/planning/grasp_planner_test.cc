@@ -118,6 +118,44 @@ TEST(GraspPlannerTest, CancelStopsBeforeTheNextBatch) {
   EXPECT_LE(result->isf_runs, ShaftRequest().options.batch_size * 8);
 }
 
+// Appends a vertical plate of points (normals toward -y) at y = `y`, spanning the shaft's length
+// and from the table (z = 0.5) up to 30 mm above it.
+PointCloud WithPlateAt(PointCloud cloud, double y) {
+  std::vector<Eigen::Vector3d> plate;
+  for (double x = -0.05; x <= 0.05; x += 0.001) {
+    for (double z = 0.47; z <= 0.5; z += 0.001) plate.emplace_back(x, y, z);
+  }
+  const Eigen::Index n = cloud.size();
+  const Eigen::Index m = static_cast<Eigen::Index>(plate.size());
+  cloud.points.conservativeResize(3, n + m);
+  cloud.normals.conservativeResize(3, n + m);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    cloud.points.col(n + i) = plate[static_cast<size_t>(i)];
+    cloud.normals.col(n + i) = -Eigen::Vector3d::UnitY();
+  }
+  cloud.width = static_cast<int>(n + m);
+  cloud.height = 1;
+  return cloud;
+}
+
+TEST(GraspPlannerTest, APlateWhereTheFingerMustGoRejectsEveryFitAsACollision) {
+  // 14 mm from the shaft's axis: inside the space the fingers take (their backs reach 19 mm)
+  // but clear of the grooves, so ISF still fits the shaft and the collision test must object.
+  const GraspPlanner planner;
+  PlanRequest request = ShaftRequest();
+  request.cloud = WithPlateAt(request.cloud, 0.014);
+  PlanRequest far = ShaftRequest();
+  far.cloud = WithPlateAt(far.cloud, 0.045);
+
+  const auto blocked = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+  const auto free = planner.Plan(DefaultGripper(), DefaultVolume(), far);
+
+  ASSERT_TRUE(blocked.ok() && free.ok());
+  EXPECT_TRUE(blocked->grasps.empty());
+  EXPECT_THAT(blocked->no_grasp_reason, ::testing::HasSubstr("collides"));
+  EXPECT_GE(free->grasps.size(), 1u) << free->no_grasp_reason;
+}
+
 TEST(GraspPlannerTest, ATableAloneGivesNoGraspAndSaysWhy) {
   const GraspPlanner planner;
   PlanRequest request = ShaftRequest();
