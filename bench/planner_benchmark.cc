@@ -159,6 +159,41 @@ void BM_PlanSingleObject(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanSingleObject)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Scene preparation alone (what every plan pays before its first ISF run), split by stage.
+void BM_PrepareSingleObject(benchmark::State& state) {
+  const absl::StatusOr<BenchScene>& scene = SingleObjectScene();
+  if (!scene.ok()) {
+    state.SkipWithError(std::string(scene.status().message()).c_str());
+    return;
+  }
+  const PlanRequest& r = scene->request;
+  ScenePreparationTimes sum;
+  for (auto _ : state) {
+    const absl::StatusOr<PlanningScene> prepared =
+        PlanningScene::Build(r.cloud, r.roi_C, r.bin, r.options.scene);
+    if (!prepared.ok()) {
+      state.SkipWithError(std::string(prepared.status().message()).c_str());
+      return;
+    }
+    const ScenePreparationTimes& t = prepared->times();
+    sum.thin_ms += t.thin_ms;
+    sum.normals_ms += t.normals_ms;
+    sum.region_ms += t.region_ms;
+    sum.index_ms += t.index_ms;
+    sum.obstacles_ms += t.obstacles_ms;
+  }
+  const auto avg = [](double v) {
+    return benchmark::Counter(v, benchmark::Counter::kAvgIterations);
+  };
+  state.counters["thin_ms"] = avg(sum.thin_ms);
+  state.counters["normals_ms"] = avg(sum.normals_ms);
+  state.counters["region_ms"] = avg(sum.region_ms);
+  state.counters["index_ms"] = avg(sum.index_ms);
+  state.counters["obstacles_ms"] = avg(sum.obstacles_ms);
+  state.counters["input_points"] = static_cast<double>(r.cloud.size());
+}
+BENCHMARK(BM_PrepareSingleObject)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_PlanHeavyClutterBaseline(benchmark::State& state) {
   const size_t i = static_cast<size_t>(state.range(0));
   const absl::StatusOr<BenchScene>& scene = HeavyClutterScene(i);
