@@ -37,8 +37,16 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree search features filters sample_consensus segmentation)
 find_package(Threads REQUIRED)
+# RPC (server/, client/, proto/): gRPC and protobuf, Prometheus metrics, OpenSSL for checksums.
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
+find_package(prometheus-cpp CONFIG REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(proto)
+add_subdirectory(server)
+add_subdirectory(client)
 add_subdirectory(tools)
 
 if(FITGRASP_BUILD_TESTS)

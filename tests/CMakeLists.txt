@@ -1,2 +1,4 @@
 add_subdirectory(testing)
 add_subdirectory(core)
+add_subdirectory(server)
+add_subdirectory(client)

@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "client/grasp_client.h"
 #include "core/common/data_path.h"
 #include "core/common/thread_pool.h"
 #include "core/fitting/isf.h"
@@ -172,6 +173,7 @@ struct PlanArgs {
   std::string render;
   bool json = false;
   bool quiet = false;
+  std::string server;  // HOST:PORT of a fitgrasp-server to plan on instead of in-process.
 };
 
 // "a,b,c,d,e,f" -> six numbers, or an error naming the text.
@@ -210,6 +212,37 @@ nlohmann::json GraspJson(const GraspCandidate& g) {
           {"score", g.score},
           {"seed_index", g.seed_index},
           {"found_after_ms", g.found_after_s * 1e3}};
+}
+
+// `plan --server`: the same request on a running fitgrasp-server, with the gripper of the same
+// name, streamed through the client library; the grasps come back ranked best first.
+absl::StatusOr<PlanResult> PlanOnServer(const PlanArgs& args, const std::string& gripper,
+                                        const PlanRequest& request, const GraspCallback& on_grasp) {
+  auto client = client::GraspClient::Create({.target = args.server});
+  if (!client.ok()) return client.status();
+  ServicePlanRequest remote{.gripper = gripper,
+                            .cloud = request.cloud,
+                            .roi_C = request.roi_C,
+                            .bin = request.bin,
+                            .max_grasps = request.options.max_grasps,
+                            .explorer = ExplorerChoice::kBaseline,
+                            .seed = request.seed};
+  remote.overrides.max_isf_runs = request.options.max_isf_runs;
+  remote.overrides.time_budget_s = request.options.time_budget_s;
+  for (const std::string& assignment : args.overrides) {  // Checked in-process already.
+    const size_t eq = assignment.find('=');
+    double value = 0.0;
+    if (eq == std::string::npos || !absl::SimpleAtod(assignment.substr(eq + 1), &value)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("--set needs name=number, got '", assignment, "'"));
+    }
+    remote.overrides.by_name[assignment.substr(0, eq)] = value;
+  }
+  if (!args.quiet) std::fprintf(stderr, "fitgrasp: planning on server %s\n", args.server.c_str());
+  auto reply =
+      (*client)->PlanGrasps(remote, on_grasp, {.timeout_s = request.options.time_budget_s + 60.0});
+  if (!reply.ok()) return reply.status();
+  return std::move(reply->result);
 }
 
 int RunPlan(const PlanArgs& args) {
@@ -270,13 +303,15 @@ int RunPlan(const PlanArgs& args) {
                  gripper->name().c_str(), threads);
   }
   int streamed = 0;
-  const auto result = planner.Plan(*gripper, *volume, request, [&](const GraspCandidate& g) {
+  const GraspCallback on_grasp = [&](const GraspCandidate& g) {
     ++streamed;
     if (!args.quiet) {
       std::fprintf(stderr, "fitgrasp: grasp %d found after %.1f ms (width %.1f mm, fit %.3f mm)\n",
                    streamed, g.found_after_s * 1e3, g.width * 1e3, g.point_to_plane_rms * 1e3);
     }
-  });
+  };
+  const auto result = args.server.empty() ? planner.Plan(*gripper, *volume, request, on_grasp)
+                                          : PlanOnServer(args, gripper->name(), request, on_grasp);
   if (!result.ok()) return Fail(result.status());
   if (!args.render.empty()) {
     const std::string title =
@@ -392,6 +427,9 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--list-options", list_options, "List the options --set accepts and exit");
   plan_cmd->add_flag("--json", plan.json, "One JSON object per grasp, then a summary object");
   plan_cmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
+  plan_cmd->add_option("--server", plan.server,
+                       "Plan on a running fitgrasp-server (HOST:PORT) instead of in-process; "
+                       "--gripper names the server's gripper by the name in its YAML");
   CLI11_PARSE(app, argc, argv);
   if (fit_cmd->parsed()) return fitgrasp::RunFit(fit);
   if (plan_cmd->parsed() && list_options) {

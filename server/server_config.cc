@@ -1,0 +1,271 @@
+#include "server/server_config.h"
+
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include <yaml-cpp/yaml.h>
+
+#include "core/common/data_path.h"
+#include "core/common/status_macros.h"
+
+namespace fitgrasp::server {
+namespace {
+
+// Reads typed values from a YAML mapping with errors "source:line: key 'a.b': ...".
+class ConfigReader {
+ public:
+  explicit ConfigReader(std::string source) : source_(std::move(source)) {}
+
+  absl::Status Error(const YAML::Node& node, const std::string& key,
+                     const std::string& what) const {
+    const int line = node.IsDefined() ? node.Mark().line + 1 : 0;
+    return absl::InvalidArgumentError(absl::StrCat(source_, line > 0 ? absl::StrCat(":", line) : "",
+                                                   ": key '", key, "': ", what));
+  }
+
+  // Fails on keys of `map` that are not in `known`.
+  absl::Status CheckKeys(const YAML::Node& map, const std::string& prefix,
+                         std::initializer_list<const char*> known) const {
+    if (!map.IsMap())
+      return Error(map, prefix.empty() ? "(top level)" : prefix, "expected a mapping");
+    const std::set<std::string> names(known.begin(), known.end());
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (names.count(key) == 0) {
+        return Error(kv.first, Join(prefix, key),
+                     absl::StrCat("unknown key (known: ", absl::StrJoin(names, ", "), ")"));
+      }
+    }
+    return absl::OkStatus();
+  }
+
+  template <typename T>
+  absl::Status Read(const YAML::Node& map, const char* key, const std::string& prefix,
+                    T* value) const {
+    const YAML::Node node = map[key];
+    if (!node.IsDefined() || node.IsNull()) return absl::OkStatus();
+    if (!node.IsScalar()) return Error(node, Join(prefix, key), "expected a single value");
+    try {
+      *value = node.as<T>();
+    } catch (const YAML::Exception&) {
+      return Error(node, Join(prefix, key),
+                   absl::StrCat("'", node.Scalar(), "' is not a valid ", TypeName<T>()));
+    }
+    return absl::OkStatus();
+  }
+
+  // A sub-mapping (an empty node when absent).
+  absl::StatusOr<YAML::Node> Section(const YAML::Node& map, const char* key,
+                                     std::initializer_list<const char*> known) const {
+    const YAML::Node node = map[key];
+    if (!node.IsDefined() || node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    FITGRASP_RETURN_IF_ERROR(CheckKeys(node, key, known));
+    return node;
+  }
+
+ private:
+  static std::string Join(const std::string& prefix, const std::string& key) {
+    return prefix.empty() ? key : absl::StrCat(prefix, ".", key);
+  }
+  template <typename T>
+  static const char* TypeName() {
+    if constexpr (std::is_same_v<T, std::string>) return "string";
+    if constexpr (std::is_same_v<T, double>) return "number";
+    if constexpr (std::is_same_v<T, bool>) return "boolean";
+    return "integer";
+  }
+
+  std::string source_;
+};
+
+absl::Status Range(bool ok, const std::string& key, const std::string& what) {
+  if (ok) return absl::OkStatus();
+  return absl::InvalidArgumentError(absl::StrCat("config key '", key, "' ", what));
+}
+
+bool ValidListen(const std::string& address) {
+  const size_t colon = address.rfind(':');
+  if (colon == std::string::npos || colon == 0 || colon + 1 >= address.size()) return false;
+  const std::string port = address.substr(colon + 1);
+  if (port.find_first_not_of("0123456789") != std::string::npos || port.size() > 5) return false;
+  return std::stoi(port) <= 65535;
+}
+
+}  // namespace
+
+absl::Status Validate(const ServerConfig& c) {
+  FITGRASP_RETURN_IF_ERROR(Range(ValidListen(c.listen), "listen",
+                                 absl::StrCat("must be host:port, got '", c.listen, "'")));
+  FITGRASP_RETURN_IF_ERROR(
+      Range(c.metrics_listen.empty() || ValidListen(c.metrics_listen), "metrics.listen",
+            absl::StrCat("must be host:port or empty, got '", c.metrics_listen, "'")));
+  FITGRASP_RETURN_IF_ERROR(Range(c.pool.concurrent_plans >= 1 && c.pool.concurrent_plans <= 256,
+                                 "pool.concurrent_plans", "must be in [1, 256]"));
+  FITGRASP_RETURN_IF_ERROR(Range(c.pool.queue_depth >= 1 && c.pool.queue_depth <= 10000,
+                                 "pool.queue_depth", "must be in [1, 10000]"));
+  FITGRASP_RETURN_IF_ERROR(Range(c.pool.isf_threads >= 0 && c.pool.isf_threads <= 1024,
+                                 "pool.isf_threads", "must be in [0, 1024] (0 = all cores)"));
+  const LimitOptions& l = c.limits;
+  FITGRASP_RETURN_IF_ERROR(Range(l.max_cloud_points >= 10 && l.max_cloud_points <= 50'000'000,
+                                 "limits.max_cloud_points", "must be in [10, 50000000]"));
+  const int64_t needed = 12ll * l.max_cloud_points + (64 << 10);
+  FITGRASP_RETURN_IF_ERROR(
+      Range(l.max_receive_message_bytes >= needed &&
+                l.max_receive_message_bytes <= std::numeric_limits<int32_t>::max(),
+            "limits.max_receive_message_bytes",
+            absl::StrCat("must hold limits.max_cloud_points x 12 bytes + 64 KiB (", needed,
+                         ") and fit in 2 GiB, got ", l.max_receive_message_bytes)));
+  FITGRASP_RETURN_IF_ERROR(Range(l.max_grasps >= 1, "limits.max_grasps", "must be >= 1"));
+  FITGRASP_RETURN_IF_ERROR(Range(l.max_isf_runs >= 1, "limits.max_isf_runs", "must be >= 1"));
+  FITGRASP_RETURN_IF_ERROR(
+      Range(l.max_time_budget_s > 0.0, "limits.max_time_budget_s", "must be > 0"));
+  FITGRASP_RETURN_IF_ERROR(
+      Range(l.max_registered_grippers >= 0, "limits.max_registered_grippers", "must be >= 0"));
+  const PlannerDefaults& p = c.planner;
+  FITGRASP_RETURN_IF_ERROR(Range(p.max_grasps >= 1 && p.max_grasps <= l.max_grasps,
+                                 "planner.max_grasps", "must be in [1, limits.max_grasps]"));
+  FITGRASP_RETURN_IF_ERROR(Range(p.max_isf_runs >= 1 && p.max_isf_runs <= l.max_isf_runs,
+                                 "planner.max_isf_runs", "must be in [1, limits.max_isf_runs]"));
+  FITGRASP_RETURN_IF_ERROR(Range(p.time_budget_s > 0.0 && p.time_budget_s <= l.max_time_budget_s,
+                                 "planner.time_budget_s",
+                                 "must be in (0, limits.max_time_budget_s]"));
+  FITGRASP_RETURN_IF_ERROR(Range(p.explorer != ExplorerChoice::kServerDefault, "planner.explorer",
+                                 "must be baseline, rcnn or auto"));
+  FITGRASP_RETURN_IF_ERROR(Range(c.detector_model.empty(), "detector.model",
+                                 "must be empty: this build of fitgrasp-server has no detector"));
+  FITGRASP_RETURN_IF_ERROR(Range(p.explorer != ExplorerChoice::kRcnn, "planner.explorer",
+                                 "is rcnn but no detector model is configured"));
+  const KeepaliveOptions& k = c.keepalive;
+  FITGRASP_RETURN_IF_ERROR(
+      Range(k.time_ms >= 1000 && k.timeout_ms >= 100 && k.min_client_ping_interval_ms >= 0 &&
+                k.max_ping_strikes >= 0 && k.max_connection_age_ms >= 0 &&
+                k.max_connection_age_grace_ms >= 0,
+            "keepalive", "needs time_ms >= 1000, timeout_ms >= 100 and the rest >= 0"));
+  FITGRASP_RETURN_IF_ERROR(Range(c.drain.health_grace_s >= 0.0 && c.drain.health_grace_s <= 600,
+                                 "drain.health_grace_s", "must be in [0, 600]"));
+  FITGRASP_RETURN_IF_ERROR(Range(c.drain.timeout_s >= 0.0 && c.drain.timeout_s <= 3600,
+                                 "drain.timeout_s", "must be in [0, 3600]"));
+  static const std::set<std::string> kLevels = {"trace", "debug",    "info", "warn",
+                                                "error", "critical", "off"};
+  FITGRASP_RETURN_IF_ERROR(Range(
+      kLevels.count(c.log_level) > 0, "logging.level",
+      absl::StrCat("must be one of ", absl::StrJoin(kLevels, ", "), ", got '", c.log_level, "'")));
+  return absl::OkStatus();
+}
+
+absl::StatusOr<ServerConfig> ParseServerConfig(const std::string& yaml_text,
+                                               const std::string& source,
+                                               const std::string& config_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    return absl::InvalidArgumentError(
+        absl::StrCat(source, ":", e.mark.line + 1, ": YAML syntax: ", e.msg));
+  }
+  if (!root.IsDefined() || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  const ConfigReader r(source);
+  ServerConfig c;
+  std::string explorer(ExplorerChoiceName(c.planner.explorer));
+  try {
+    FITGRASP_RETURN_IF_ERROR(
+        r.CheckKeys(root, "",
+                    {"listen", "metrics", "pool", "limits", "planner", "grippers", "detector",
+                     "keepalive", "drain", "logging"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(root, "listen", "", &c.listen));
+    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node metrics, r.Section(root, "metrics", {"listen"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(metrics, "listen", "metrics", &c.metrics_listen));
+    FITGRASP_ASSIGN_OR_RETURN(
+        const YAML::Node pool,
+        r.Section(root, "pool", {"concurrent_plans", "queue_depth", "isf_threads"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(pool, "concurrent_plans", "pool", &c.pool.concurrent_plans));
+    FITGRASP_RETURN_IF_ERROR(r.Read(pool, "queue_depth", "pool", &c.pool.queue_depth));
+    FITGRASP_RETURN_IF_ERROR(r.Read(pool, "isf_threads", "pool", &c.pool.isf_threads));
+    FITGRASP_ASSIGN_OR_RETURN(
+        const YAML::Node limits,
+        r.Section(root, "limits",
+                  {"max_cloud_points", "max_receive_message_bytes", "max_grasps", "max_isf_runs",
+                   "max_time_budget_s", "max_registered_grippers"}));
+    LimitOptions& l = c.limits;
+    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_cloud_points", "limits", &l.max_cloud_points));
+    FITGRASP_RETURN_IF_ERROR(
+        r.Read(limits, "max_receive_message_bytes", "limits", &l.max_receive_message_bytes));
+    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_grasps", "limits", &l.max_grasps));
+    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_isf_runs", "limits", &l.max_isf_runs));
+    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_time_budget_s", "limits", &l.max_time_budget_s));
+    FITGRASP_RETURN_IF_ERROR(
+        r.Read(limits, "max_registered_grippers", "limits", &l.max_registered_grippers));
+    FITGRASP_ASSIGN_OR_RETURN(
+        const YAML::Node planner,
+        r.Section(root, "planner",
+                  {"max_grasps", "max_isf_runs", "time_budget_s", "seed", "explorer"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "max_grasps", "planner", &c.planner.max_grasps));
+    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "max_isf_runs", "planner", &c.planner.max_isf_runs));
+    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "time_budget_s", "planner", &c.planner.time_budget_s));
+    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "seed", "planner", &c.planner.seed));
+    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "explorer", "planner", &explorer));
+    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node grippers,
+                              r.Section(root, "grippers", {"folder", "default"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(grippers, "folder", "grippers", &c.gripper_folder));
+    FITGRASP_RETURN_IF_ERROR(r.Read(grippers, "default", "grippers", &c.default_gripper));
+    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node detector, r.Section(root, "detector", {"model"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(detector, "model", "detector", &c.detector_model));
+    FITGRASP_ASSIGN_OR_RETURN(
+        const YAML::Node keepalive,
+        r.Section(root, "keepalive",
+                  {"time_ms", "timeout_ms", "min_client_ping_interval_ms", "max_ping_strikes",
+                   "max_connection_age_ms", "max_connection_age_grace_ms"}));
+    KeepaliveOptions& k = c.keepalive;
+    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "time_ms", "keepalive", &k.time_ms));
+    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "timeout_ms", "keepalive", &k.timeout_ms));
+    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "min_client_ping_interval_ms", "keepalive",
+                                    &k.min_client_ping_interval_ms));
+    FITGRASP_RETURN_IF_ERROR(
+        r.Read(keepalive, "max_ping_strikes", "keepalive", &k.max_ping_strikes));
+    FITGRASP_RETURN_IF_ERROR(
+        r.Read(keepalive, "max_connection_age_ms", "keepalive", &k.max_connection_age_ms));
+    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "max_connection_age_grace_ms", "keepalive",
+                                    &k.max_connection_age_grace_ms));
+    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node drain,
+                              r.Section(root, "drain", {"health_grace_s", "timeout_s"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(drain, "health_grace_s", "drain", &c.drain.health_grace_s));
+    FITGRASP_RETURN_IF_ERROR(r.Read(drain, "timeout_s", "drain", &c.drain.timeout_s));
+    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node logging, r.Section(root, "logging", {"level"}));
+    FITGRASP_RETURN_IF_ERROR(r.Read(logging, "level", "logging", &c.log_level));
+  } catch (const YAML::Exception& e) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ":", e.mark.line + 1, ": ", e.msg));
+  }
+  const std::optional<ExplorerChoice> choice = ParseExplorerChoice(explorer);
+  if (!choice || *choice == ExplorerChoice::kServerDefault) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        source, ": key 'planner.explorer': must be baseline, rcnn or auto, got '", explorer, "'"));
+  }
+  c.planner.explorer = *choice;
+  const std::filesystem::path folder(c.gripper_folder);
+  if (!c.gripper_folder.empty() && folder.is_relative()) {
+    std::error_code ec;
+    const std::filesystem::path beside = std::filesystem::path(config_dir) / folder;
+    c.gripper_folder =
+        std::filesystem::is_directory(beside, ec) ? beside.string() : DataPath(c.gripper_folder);
+  }
+  if (absl::Status valid = Validate(c); !valid.ok()) {
+    return absl::InvalidArgumentError(absl::StrCat(source, ": ", valid.message()));
+  }
+  return c;
+}
+
+absl::StatusOr<ServerConfig> LoadServerConfig(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return absl::NotFoundError(absl::StrCat("config file not found: '", path, "'"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return ParseServerConfig(text.str(), path, std::filesystem::path(path).parent_path().string());
+}
+
+}  // namespace fitgrasp::server

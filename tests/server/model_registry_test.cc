@@ -1,0 +1,129 @@
+#include "server/model_registry.h"
+
+#include "absl/strings/str_replace.h"
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/server/server_process.h"
+#include "tests/testing/status_matchers.h"
+#include "tests/testing/synthetic.h"
+
+namespace fitgrasp::server {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::IsOk;
+using testing::StatusIs;
+
+TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
+  ModelRegistry registry;
+
+  ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
+
+  const std::vector<GripperInfo> grippers = registry.List();
+  ASSERT_EQ(grippers.size(), 1u);
+  EXPECT_EQ(grippers[0].name, "default");
+  EXPECT_TRUE(grippers[0].is_default);
+  EXPECT_THAT(grippers[0].source, HasSubstr("file:"));
+  EXPECT_EQ(grippers[0].sha256.size(), 64u);
+  EXPECT_DOUBLE_EQ(grippers[0].max_width, 0.030);
+  EXPECT_THAT(registry.Find(""), IsOk());
+}
+
+TEST(ModelRegistryTest, UploadedGripperHasTheChecksumOfTheSameFiles) {
+  ModelRegistry from_files;
+  ASSERT_THAT(from_files.LoadFolder(testing::SourcePath("grippers")), IsOk());
+  const testing::GripperFiles files = testing::DefaultGripperFiles();
+  const std::string renamed = absl::StrReplaceAll(files.yaml, {{"name: default", "name: copy"}});
+  ModelRegistry uploaded;
+
+  const auto same = uploaded.Register(files.yaml, files.meshes, false);
+  const auto other = uploaded.Register(renamed, files.meshes, false);
+
+  ASSERT_THAT(same, IsOk());
+  ASSERT_THAT(other, IsOk());
+  EXPECT_EQ(same->sha256, from_files.List()[0].sha256);
+  EXPECT_NE(other->sha256, same->sha256);
+  EXPECT_EQ(same->source, "rpc");
+  EXPECT_EQ(uploaded.num_grippers(), 2);
+}
+
+TEST(ModelRegistryTest, RegistrationErrorsNameTheProblem) {
+  const testing::GripperFiles files = testing::DefaultGripperFiles();
+  std::map<std::string, std::string> missing = files.meshes;
+  missing.erase("finger_positive_body.stl");
+  std::map<std::string, std::string> extra = files.meshes;
+  extra["spare.stl"] = "solid x\nendsolid x\n";
+  std::map<std::string, std::string> garbage = files.meshes;
+  garbage["finger_negative_body.stl"] = "not a mesh";
+  ModelRegistry registry;
+
+  EXPECT_THAT(
+      registry.Register("name: [unclosed", files.meshes, false),
+      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("RegisterGripperRequest.yaml:1")));
+  EXPECT_THAT(registry.Register(files.yaml, missing, false),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("finger_positive_body.stl")));
+  EXPECT_THAT(registry.Register(files.yaml, extra, false),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("meshes[spare.stl]")));
+  EXPECT_THAT(
+      registry.Register(files.yaml, garbage, false),
+      StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("meshes[finger_negative_body.stl]")));
+  EXPECT_EQ(registry.num_grippers(), 0);
+}
+
+TEST(ModelRegistryTest, NamesAreNotReplacedUnlessAsked) {
+  ModelRegistry registry;
+  ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
+  const testing::GripperFiles files = testing::DefaultGripperFiles();
+  const std::string copy = absl::StrReplaceAll(files.yaml, {{"name: default", "name: copy"}});
+  ASSERT_THAT(registry.Register(copy, files.meshes, false), IsOk());
+
+  EXPECT_THAT(registry.Register(files.yaml, files.meshes, true),
+              StatusIs(absl::StatusCode::kAlreadyExists, HasSubstr("loaded from file:")));
+  EXPECT_THAT(registry.Register(copy, files.meshes, false),
+              StatusIs(absl::StatusCode::kAlreadyExists, HasSubstr("set replace")));
+  EXPECT_THAT(registry.Register(copy, files.meshes, true), IsOk());
+}
+
+TEST(ModelRegistryTest, RegistrationStopsAtTheLimit) {
+  ModelRegistry registry({.default_gripper = "", .max_registered_grippers = 1});
+  const testing::GripperFiles files = testing::DefaultGripperFiles();
+  const std::string copy = absl::StrReplaceAll(files.yaml, {{"name: default", "name: copy"}});
+  ASSERT_THAT(registry.Register(files.yaml, files.meshes, false), IsOk());
+
+  EXPECT_THAT(registry.Register(copy, files.meshes, false),
+              StatusIs(absl::StatusCode::kResourceExhausted, HasSubstr("max_registered")));
+}
+
+TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
+  ModelRegistry registry({.default_gripper = ""});
+  ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
+  ModelRegistry empty({.default_gripper = ""});
+
+  EXPECT_THAT(registry.Find("vacuum"),
+              StatusIs(absl::StatusCode::kNotFound, HasSubstr("unknown gripper 'vacuum' (loaded: "
+                                                              "default)")));
+  EXPECT_THAT(registry.Find(""), IsOk());  // The only one.
+  EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
+}
+
+TEST(ModelRegistryTest, DetectorSlotIsEmpty) {
+  const ModelRegistry registry;
+
+  const ModelSlotInfo detector = registry.detector();
+
+  EXPECT_EQ(detector.kind, "detector");
+  EXPECT_FALSE(detector.loaded);
+  EXPECT_TRUE(detector.sha256.empty());
+  EXPECT_THAT(registry.explorers(), ::testing::ElementsAre("auto", "baseline"));
+}
+
+TEST(ModelRegistryTest, MissingFolderIsNotFound) {
+  ModelRegistry registry;
+
+  EXPECT_THAT(registry.LoadFolder("/nonexistent/grippers"),
+              StatusIs(absl::StatusCode::kNotFound, HasSubstr("/nonexistent/grippers")));
+}
+
+}  // namespace
+}  // namespace fitgrasp::server

@@ -1,0 +1,267 @@
+// Integration tests of planning through fitgrasp-server (the real binary on 127.0.0.1, ephemeral
+// ports): streaming and unary plans through the client, the same grasps in the same order as the
+// in-process planner, cancellation, deadlines and admission control under a burst.
+#include <signal.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "client/grasp_client.h"
+#include "core/planning/grasp_planner.h"
+#include "proto/convert/convert.h"
+#include "tests/server/server_process.h"
+#include "tests/testing/status_matchers.h"
+#include "tests/testing/synthetic.h"
+
+namespace fitgrasp {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::IsOk;
+using testing::StatusIs;
+
+using Clock = std::chrono::steady_clock;
+
+// The shaft on the table of the planner's own tests: quick to plan, several distinct grasps.
+ServicePlanRequest ShaftRequest(uint64_t seed = 7) {
+  ServicePlanRequest request;
+  request.cloud = testing::ShaftOnTable();
+  request.seed = seed;
+  request.max_grasps = 5;
+  request.overrides.max_isf_runs = 120;
+  request.overrides.time_budget_s = 60.0;
+  return request;
+}
+
+// A plan that runs until its time budget unless cancelled.
+ServicePlanRequest LongRequest(double time_budget_s) {
+  ServicePlanRequest request = ShaftRequest();
+  request.max_grasps = 1000;
+  request.overrides.max_isf_runs = 100'000;
+  request.overrides.time_budget_s = time_budget_s;
+  return request;
+}
+
+// Polls the server's metrics until `metric` reaches `value` (or `timeout_s` passes).
+double WaitForMetric(const testing::ServerProcess& server, const std::string& metric,
+                     const std::map<std::string, std::string>& labels, double value,
+                     double timeout_s) {
+  const Clock::time_point end =
+      Clock::now() + std::chrono::milliseconds(static_cast<int>(timeout_s * 1e3));
+  double current = -1.0;
+  while (Clock::now() < end) {
+    const auto text = server.ScrapeMetrics();
+    if (text.ok()) current = testing::MetricValue(*text, metric, labels);
+    if (current == value) return current;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return current;
+}
+
+class ServerPlanTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto started = testing::ServerProcess::Start();
+    ASSERT_THAT(started, IsOk());
+    server_ = started->release();
+    client_ = client::GraspClient::Create({.target = server_->address()})->release();
+  }
+  static void TearDownTestSuite() {
+    delete client_;
+    if (server_ != nullptr) {
+      EXPECT_EQ(server_->Stop(), 0) << server_->Log();
+    }
+    delete server_;
+  }
+  void SetUp() override { ASSERT_NE(server_, nullptr); }
+
+  static testing::ServerProcess* server_;
+  static client::GraspClient* client_;
+};
+
+testing::ServerProcess* ServerPlanTest::server_ = nullptr;
+client::GraspClient* ServerPlanTest::client_ = nullptr;
+
+TEST_F(ServerPlanTest, StreamsGraspsThroughTheClient) {
+  std::vector<GraspCandidate> streamed;
+
+  const auto reply =
+      client_->PlanGrasps(ShaftRequest(), [&](const GraspCandidate& g) { streamed.push_back(g); });
+
+  ASSERT_THAT(reply, IsOk());
+  ASSERT_GE(reply->result.grasps.size(), 1u) << reply->result.no_grasp_reason;
+  EXPECT_EQ(streamed.size(), reply->result.grasps.size());
+  EXPECT_FALSE(reply->request_id.empty());
+  EXPECT_EQ(reply->gripper, "default");
+  for (size_t i = 0; i < reply->result.grasps.size(); ++i) {
+    const GraspCandidate& g = reply->result.grasps[i];
+    EXPECT_EQ(g.rank, static_cast<int>(i));
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.width, 0.020, 0.001);
+    if (i > 0) {
+      EXPECT_GE(reply->result.grasps[i - 1].score, g.score);
+    }
+  }
+  for (size_t i = 1; i < streamed.size(); ++i) {
+    EXPECT_LE(streamed[i - 1].found_after_s, streamed[i].found_after_s);
+  }
+}
+
+TEST_F(ServerPlanTest, StreamedOrderMatchesTheInProcessPlanner) {
+  const ServicePlanRequest request = ShaftRequest(11);
+  PlanRequest local;
+  local.cloud = convert::RoundToWirePrecision(request.cloud);
+  local.seed = *request.seed;
+  const auto options = ApplyOverrides(PlannerOptions{}, request.overrides, request.max_grasps);
+  ASSERT_THAT(options, IsOk());
+  local.options = *options;
+  const auto volume = GripperCollisionVolume::Create(testing::DefaultGripper());
+  ASSERT_THAT(volume, IsOk());
+  ThreadPool pool(2);
+  std::vector<GraspCandidate> expected;
+  const auto in_process =
+      GraspPlanner(&pool).Plan(testing::DefaultGripper(), *volume, local,
+                               [&](const GraspCandidate& g) { expected.push_back(g); });
+  ASSERT_THAT(in_process, IsOk());
+  std::vector<GraspCandidate> streamed;
+
+  const auto reply =
+      client_->PlanGrasps(request, [&](const GraspCandidate& g) { streamed.push_back(g); });
+
+  ASSERT_THAT(reply, IsOk());
+  ASSERT_EQ(streamed.size(), expected.size());
+  ASSERT_GE(streamed.size(), 2u);
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(streamed[i].seed_index, expected[i].seed_index) << "grasp " << i;
+    EXPECT_TRUE(streamed[i].X_CG.isApprox(expected[i].X_CG, 1e-9)) << "grasp " << i;
+    EXPECT_DOUBLE_EQ(streamed[i].width, expected[i].width);
+    EXPECT_DOUBLE_EQ(streamed[i].score, expected[i].score);
+  }
+  ASSERT_EQ(reply->result.grasps.size(), in_process->grasps.size());
+  for (size_t i = 0; i < in_process->grasps.size(); ++i) {
+    EXPECT_EQ(reply->result.grasps[i].seed_index, in_process->grasps[i].seed_index);
+  }
+  EXPECT_EQ(reply->result.isf_runs, in_process->isf_runs);
+  EXPECT_EQ(reply->result.stop_reason, in_process->stop_reason);
+}
+
+TEST_F(ServerPlanTest, UnaryPlanReturnsTheStreamedGraspsRanked) {
+  const auto streamed = client_->PlanGrasps(ShaftRequest(3), {});
+  const auto unary = client_->Plan(ShaftRequest(3));
+
+  ASSERT_THAT(streamed, IsOk());
+  ASSERT_THAT(unary, IsOk());
+  ASSERT_EQ(unary->result.grasps.size(), streamed->result.grasps.size());
+  for (size_t i = 0; i < unary->result.grasps.size(); ++i) {
+    EXPECT_EQ(unary->result.grasps[i].rank, static_cast<int>(i));
+    EXPECT_EQ(unary->result.grasps[i].seed_index, streamed->result.grasps[i].seed_index);
+  }
+  EXPECT_EQ(unary->ranking, streamed->ranking);
+}
+
+TEST_F(ServerPlanTest, CancelMidStreamStopsTheIsfWork) {
+  const auto before = server_->ScrapeMetrics();
+  ASSERT_THAT(before, IsOk());
+  const double cancelled_before =
+      testing::MetricValue(*before, "fitgrasp_plans_total", {{"stop_reason", "cancelled"}});
+  const auto stream = client_->StartPlanGrasps(LongRequest(30.0));
+
+  ASSERT_TRUE(stream->Next().has_value());
+  const Clock::time_point cancelled_at = Clock::now();
+  stream->Cancel();
+  const auto reply = stream->Finish();
+
+  EXPECT_THAT(reply, StatusIs(absl::StatusCode::kCancelled));
+  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_plans_total", {{"stop_reason", "cancelled"}},
+                          cancelled_before + 1, 20.0),
+            cancelled_before + 1)
+      << server_->Log();
+  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_rpcs_in_flight", {}, 0.0, 20.0), 0.0);
+  const double stop_s = std::chrono::duration<double>(Clock::now() - cancelled_at).count();
+  EXPECT_LT(stop_s, 5.0) << "the planner kept running after the cancel";
+  EXPECT_THAT(server_->Log(), HasSubstr("stop cancelled"));
+}
+
+TEST_F(ServerPlanTest, DeadlineEndsTheStreamAndThePlan) {
+  const auto before = server_->ScrapeMetrics();
+  ASSERT_THAT(before, IsOk());
+  const double expired_before = testing::MetricValue(
+      *before, "fitgrasp_rpcs_total", {{"method", "PlanGrasps"}, {"code", "DEADLINE_EXCEEDED"}});
+  const Clock::time_point start = Clock::now();
+
+  const auto reply = client_->PlanGrasps(LongRequest(30.0), {}, {.timeout_s = 0.5});
+
+  EXPECT_THAT(reply, StatusIs(absl::StatusCode::kDeadlineExceeded));
+  EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 5.0);
+  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_rpcs_total",
+                          {{"method", "PlanGrasps"}, {"code", "DEADLINE_EXCEEDED"}},
+                          expired_before + 1, 20.0),
+            expired_before + 1)
+      << server_->Log();
+  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_rpcs_in_flight", {}, 0.0, 20.0), 0.0);
+}
+
+TEST_F(ServerPlanTest, MetricsCountPlansAndFirstCandidates) {
+  ASSERT_THAT(client_->PlanGrasps(ShaftRequest(5), {}), IsOk());
+
+  const auto text = server_->ScrapeMetrics();
+
+  ASSERT_THAT(text, IsOk());
+  EXPECT_GE(testing::MetricValue(*text, "fitgrasp_rpcs_total",
+                                 {{"method", "PlanGrasps"}, {"code", "OK"}}),
+            1.0);
+  EXPECT_GE(testing::MetricValue(*text, "fitgrasp_first_candidate_seconds_count"), 1.0);
+  EXPECT_GE(testing::MetricValue(*text, "fitgrasp_plan_queue_wait_seconds_count"), 1.0);
+  EXPECT_GE(testing::MetricValue(*text, "fitgrasp_plan_seconds_count"), 1.0);
+  EXPECT_GE(testing::MetricValue(*text, "fitgrasp_isf_runs_total"), 1.0);
+  EXPECT_THAT(*text, HasSubstr("fitgrasp_plan_queue_depth"));
+}
+
+// A server with one plan thread and two queue slots, flooded with long plans.
+TEST(ServerBurstTest, BurstBeyondTheQueueIsRefusedAndTheServerRecovers) {
+  auto server = testing::ServerProcess::Start({.concurrent_plans = 1, .queue_depth = 2});
+  ASSERT_THAT(server, IsOk());
+  const auto client = client::GraspClient::Create({.target = (*server)->address()});
+  ASSERT_THAT(client, IsOk());
+  constexpr int kCalls = 12;
+  std::vector<absl::StatusCode> codes(kCalls, absl::StatusCode::kUnknown);
+  std::atomic<int> ready{0};
+  std::vector<std::thread> callers;
+
+  for (int i = 0; i < kCalls; ++i) {
+    callers.emplace_back([&, i] {
+      const ServicePlanRequest request = LongRequest(1.0);
+      ready.fetch_add(1);
+      while (ready.load() < kCalls) std::this_thread::yield();
+      codes[static_cast<size_t>(i)] = (*client)->Plan(request).status().code();
+    });
+  }
+  for (std::thread& t : callers) t.join();
+
+  const int ok = static_cast<int>(std::count(codes.begin(), codes.end(), absl::StatusCode::kOk));
+  const int refused = static_cast<int>(
+      std::count(codes.begin(), codes.end(), absl::StatusCode::kResourceExhausted));
+  EXPECT_EQ(ok + refused, kCalls);
+  EXPECT_GE(ok, 1);
+  EXPECT_GE(refused, 1);
+  const auto metrics = (*server)->ScrapeMetrics();
+  ASSERT_THAT(metrics, IsOk());
+  EXPECT_EQ(testing::MetricValue(*metrics, "fitgrasp_rpcs_total", {{"code", "RESOURCE_EXHAUSTED"}}),
+            refused)
+      << "a refused call was retried";
+  EXPECT_EQ(
+      testing::RunCommand(testing::HealthProbeBinary(), {"--address", (*server)->address(),
+                                                         "--service", "fitgrasp.v1.GraspPlanner"})
+          .exit_code,
+      0);
+  EXPECT_THAT((*client)->Plan(ShaftRequest()), IsOk());
+  EXPECT_EQ((*server)->Stop(), 0) << (*server)->Log();
+}
+
+}  // namespace
+}  // namespace fitgrasp
