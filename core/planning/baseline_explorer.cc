@@ -65,7 +65,8 @@ double BaselineExplorer::DepthAt(const Eigen::Vector3d& p_C) const {
   const double side = floor_->normal.dot(sensor_C_) + floor_->offset >= 0.0 ? 1.0 : -1.0;
   const double h = side * (floor_->normal.dot(p_C) + floor_->offset);
   if (h <= 0.0) return options_.pose.depth;
-  return h - std::max(0.5 * h, fingertip_extent_ + options_.pose.floor_clearance);
+  return std::min(h - std::max(0.5 * h, fingertip_extent_ + options_.pose.floor_clearance),
+                  options_.pose.max_floor_depth);
 }
 
 double BaselineExplorer::mean_regret(int arm) const {

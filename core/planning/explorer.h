@@ -39,6 +39,10 @@ struct SeedPoseOptions {
   /// max(h/2, fingertip_extent + floor_clearance) above it: a round part's axis, or just high
   /// enough for the fingertips to clear the floor beside a flat part.
   double depth = 0.010;
+  /// With a support plane the depth is at most this, metres: a tall part's graspable features
+  /// (rims, handles, ribs) are at most a jaw width thick, so half of the largest jaw width
+  /// (15 mm for the default gripper) is as deep as a seed has to reach.
+  double max_floor_depth = 0.015;
   double floor_clearance = 0.0015;  ///< Metres.
   SeedRoll roll = SeedRoll::kPrincipalAxis;
   double roll_jitter = 0.3490658503988659;  ///< rad (20°), uniform ± around the principal roll.

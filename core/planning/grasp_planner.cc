@@ -222,9 +222,6 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
                                               Explorer* explorer) const {
   FITGRASP_RETURN_IF_ERROR(Validate(request.options));
   PlannerOptions o = request.options;
-  if (request.bin && o.approach_from_bin) {
-    o.explorer.pose.approach_axis_C = -request.bin->X_CB.linear().col(2);
-  }
   Clock::time_point deadline = control.start + std::chrono::duration_cast<Clock::duration>(
                                                    std::chrono::duration<double>(o.time_budget_s));
   if (control.deadline) deadline = std::min(deadline, *control.deadline);
@@ -234,6 +231,16 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
       const PlanningScene scene,
       PlanningScene::Build(request.cloud, request.roi_C, request.bin, o.scene));
   if (cancelled()) return absl::CancelledError("plan cancelled while preparing the scene");
+  if (o.approach_from_support) {
+    if (request.bin) {
+      o.explorer.pose.approach_axis_C = -request.bin->X_CB.linear().col(2);
+    } else if (const auto& floor = scene.support_plane()) {
+      // Into the table: the plane normal turned away from the sensor.
+      const Eigen::Vector3d sensor = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
+      const bool toward_sensor = floor->normal.dot(sensor) + floor->offset >= 0.0;
+      o.explorer.pose.approach_axis_C = toward_sensor ? -floor->normal : floor->normal;
+    }
+  }
   BaselineExplorer baseline(o.explorer);
   Explorer* ex = explorer != nullptr ? explorer : &baseline;
   FITGRASP_RETURN_IF_ERROR(

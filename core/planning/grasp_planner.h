@@ -63,9 +63,12 @@ struct PlannerOptions {
   /// Diminishing returns per region: each grasp a region (k-means cluster) has already given
   /// adds this to the regret of its later accepted grasps, so sampling spreads over parts.
   double region_saturation = 0.1;
-  /// With a bin model, approach along the bin's downward direction (−z_B in C) instead of
-  /// explorer.pose.approach_axis_C: cameras are rarely mounted looking straight down.
-  bool approach_from_bin = true;
+  /// Approach along the support: with a bin model the bin's downward direction (−z_B in C),
+  /// else, when scene preparation found a support plane (a table), into that plane; only
+  /// without either explorer.pose.approach_axis_C. Cameras are rarely mounted looking straight
+  /// down: on simulated bins (camera 11° off vertical) tilted grasps put the opened downhill
+  /// finger into the floor.
+  bool approach_from_support = true;
   BaselineExplorerOptions explorer = {};
   IsfOptions isf = {};
   CollisionCheckOptions collision = {};

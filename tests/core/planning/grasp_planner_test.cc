@@ -67,6 +67,24 @@ TEST(GraspPlannerTest, WithABinModelGraspsApproachAlongTheBinsDownAxis) {
   }
 }
 
+TEST(GraspPlannerTest, WithoutABinGraspsApproachIntoTheTablePlane) {
+  const Eigen::Isometry3d X_CW = testing::Pose({0.0, 0.03, 0.02}, {0.4363323129985824, 0, 0});
+  PlanRequest request = ShaftRequest();
+  request.cloud.points = X_CW * request.cloud.points;
+  request.cloud.normals = X_CW.linear() * request.cloud.normals;
+  request.cloud.sensor_origin = X_CW * Eigen::Vector3d::Zero();
+  const Eigen::Vector3d into_table_C = X_CW.linear() * Eigen::Vector3d::UnitZ();
+  const GraspPlanner planner;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  ASSERT_GE(result->grasps.size(), 1u) << result->no_grasp_reason;
+  for (const GraspCandidate& g : result->grasps) {
+    EXPECT_GT(g.approach_C.dot(into_table_C), std::cos(0.15)) << g.approach_C.transpose();
+  }
+}
+
 TEST(GraspPlannerTest, SameSeedGivesTheSameGraspsWithOrWithoutAPool) {
   ThreadPool pool(2);
   const GraspPlanner pooled(&pool);
