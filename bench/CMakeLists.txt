@@ -7,3 +7,8 @@ endfunction()
 
 fitgrasp_add_benchmark(isf_benchmark fitgrasp_fitting)
 fitgrasp_add_benchmark(planner_benchmark fitgrasp_planning fitgrasp_sim)
+# Starts the real server through the tests' helper (tests/server), so only with the tests.
+if(TARGET fitgrasp_server_testing)
+  fitgrasp_add_benchmark(service_benchmark fitgrasp_client fitgrasp_server_testing
+    fitgrasp_planning fitgrasp_proto_convert)
+endif()
