@@ -37,6 +37,25 @@ absl::Status Validate(const ScenePreparationOptions& o) {
   return absl::OkStatus();
 }
 
+namespace {
+
+// `a` followed by the points (and normals) of `b`.
+PointCloud AppendPoints(PointCloud a, const PointCloud& b) {
+  const int n = a.size();
+  a.points.conservativeResize(3, n + b.size());
+  a.points.rightCols(b.size()) = b.points;
+  if (a.has_normals() || n == 0) {
+    a.normals.conservativeResize(3, n + b.size());
+    a.normals.rightCols(b.size()) = b.normals;
+  }
+  a.labels.clear();
+  a.width = a.size();
+  a.height = 1;
+  return a;
+}
+
+}  // namespace
+
 absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                                                    const std::optional<AlignedBox>& roi_C,
                                                    const std::optional<BinModel>& bin,
@@ -129,10 +148,13 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
       }
       cloud.width = cloud.size();
       cloud.height = 1;
+      region = AppendPoints(region, walls);
     }
   }
   times.region_ms = lap();
-  FITGRASP_ASSIGN_OR_RETURN(ScenePyramid pyramid, ScenePyramid::Build(cloud, options.pyramid));
+  const bool contents_only = bin && options.fit_bin_contents_only;
+  FITGRASP_ASSIGN_OR_RETURN(ScenePyramid pyramid,
+                            ScenePyramid::Build(contents_only ? region : cloud, options.pyramid));
   times.index_ms = lap();
   Eigen::Matrix3Xd obstacles = cloud.points;
   if (bin) {
