@@ -15,13 +15,18 @@ using Clock = std::chrono::steady_clock;
 
 // Inside the bin's inner volume: `wall_margin` from the walls and above the floor, up to
 // `height_margin` above the rim.
-bool InsideBin(const BinModel& bin, double wall_margin, double height_margin,
+// At least wall_margin inside the inner walls, floor_margin above the floor (negative: below it)
+// and at most height_margin above the rim.
+bool InsideBin(const BinModel& bin, double wall_margin, double floor_margin, double height_margin,
                const Eigen::Vector3d& p_C) {
   const Eigen::Vector3d p_B = bin.X_CB.inverse() * p_C;
   return std::abs(p_B.x()) <= 0.5 * bin.inner_size.x() - wall_margin &&
-         std::abs(p_B.y()) <= 0.5 * bin.inner_size.y() - wall_margin && p_B.z() >= wall_margin &&
+         std::abs(p_B.y()) <= 0.5 * bin.inner_size.y() - wall_margin && p_B.z() >= floor_margin &&
          p_B.z() <= bin.wall_height + height_margin;
 }
+
+// Below the floor by this much still counts as the floor (noise), metres.
+constexpr double kFloorDepthTolerance = 0.005;
 
 }  // namespace
 
@@ -36,25 +41,6 @@ absl::Status Validate(const ScenePreparationOptions& o) {
   }
   return absl::OkStatus();
 }
-
-namespace {
-
-// `a` followed by the points (and normals) of `b`.
-PointCloud AppendPoints(PointCloud a, const PointCloud& b) {
-  const int n = a.size();
-  a.points.conservativeResize(3, n + b.size());
-  a.points.rightCols(b.size()) = b.points;
-  if (a.has_normals() || n == 0) {
-    a.normals.conservativeResize(3, n + b.size());
-    a.normals.rightCols(b.size()) = b.normals;
-  }
-  a.labels.clear();
-  a.width = a.size();
-  a.height = 1;
-  return a;
-}
-
-}  // namespace
 
 absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                                                    const std::optional<AlignedBox>& roi_C,
@@ -97,7 +83,10 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   for (int i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d p = cloud.points.col(i);
     if (roi_C && !roi_C->Contains(p)) continue;
-    if (bin && !InsideBin(*bin, options.bin_wall_margin, options.bin_height_margin, p)) continue;
+    if (bin && !InsideBin(*bin, options.bin_wall_margin, options.bin_wall_margin,
+                          options.bin_height_margin, p)) {
+      continue;
+    }
     inside.push_back(i);
   }
   PointCloud region = SelectPoints(cloud, inside);
@@ -148,13 +137,23 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
       }
       cloud.width = cloud.size();
       cloud.height = 1;
-      region = AppendPoints(region, walls);
     }
   }
   times.region_ms = lap();
-  const bool contents_only = bin && options.fit_bin_contents_only;
-  FITGRASP_ASSIGN_OR_RETURN(ScenePyramid pyramid,
-                            ScenePyramid::Build(contents_only ? region : cloud, options.pyramid));
+  PointCloud surface;  // What ISF fits: the whole cloud, or the bin's contents and floor.
+  if (bin && options.fit_bin_contents_only) {
+    std::vector<int> keep;
+    for (int i = 0; i < cloud.size(); ++i) {
+      if (InsideBin(*bin, options.bin_wall_margin, -kFloorDepthTolerance, options.bin_height_margin,
+                    cloud.points.col(i))) {
+        keep.push_back(i);
+      }
+    }
+    surface = SelectPoints(cloud, keep);
+  }
+  FITGRASP_ASSIGN_OR_RETURN(
+      ScenePyramid pyramid,
+      ScenePyramid::Build(surface.size() > 0 ? surface : cloud, options.pyramid));
   times.index_ms = lap();
   Eigen::Matrix3Xd obstacles = cloud.points;
   if (bin) {
@@ -181,7 +180,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
 
 bool PlanningScene::InRegion(const Eigen::Vector3d& p_C) const {
   if (roi_ && !roi_->Contains(p_C)) return false;
-  return !bin_ || InsideBin(*bin_, bin_wall_margin_, bin_height_margin_, p_C);
+  return !bin_ || InsideBin(*bin_, bin_wall_margin_, bin_wall_margin_, bin_height_margin_, p_C);
 }
 
 }  // namespace fitgrasp

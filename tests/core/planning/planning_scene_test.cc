@@ -15,7 +15,7 @@ BinModel BinAroundTheShaft() {
   return bin;
 }
 
-TEST(PlanningSceneTest, WithABinISFFitsOnlyWhatIsInsideIt) {
+TEST(PlanningSceneTest, WithABinISFFitsOnlyTheContentsAndTheFloor) {
   const PointCloud cloud = testing::ShaftOnTable();
   ScenePreparationOptions whole;
   whole.fit_bin_contents_only = false;
@@ -24,9 +24,14 @@ TEST(PlanningSceneTest, WithABinISFFitsOnlyWhatIsInsideIt) {
   const auto everything = PlanningScene::Build(cloud, std::nullopt, BinAroundTheShaft(), whole);
 
   ASSERT_TRUE(contents.ok() && everything.ok());
-  EXPECT_EQ(contents->pyramid().level(0).points.cols(), contents->region().size());
+  const Eigen::Matrix3Xd& surface = contents->pyramid().level(0).points;
   EXPECT_EQ(everything->pyramid().level(0).points.cols(), everything->cloud().size());
-  EXPECT_LT(contents->region().size(), contents->cloud().size() / 2);  // The table is left out.
+  // The shaft and the floor under it: more than the seeding region, less than the whole table.
+  EXPECT_GT(surface.cols(), contents->region().size());
+  EXPECT_LT(surface.cols(), contents->cloud().size() / 2);
+  const Eigen::Matrix3Xd surface_B = BinAroundTheShaft().X_CB.inverse() * surface;
+  EXPECT_LE(surface_B.row(0).cwiseAbs().maxCoeff(), 0.1);
+  EXPECT_LE(surface_B.row(1).cwiseAbs().maxCoeff(), 0.05);
   // The table stays an obstacle either way.
   EXPECT_EQ(contents->obstacles().size(), everything->obstacles().size());
 }
