@@ -108,7 +108,7 @@ int RunFit(const FitArgs& args) {
   std::mt19937_64 rng(args.seed);
   std::uniform_int_distribution<int> pick(0, object->size() - 1);
   if (!args.json) {
-    std::printf("%-4s %-22s %8s %10s %9s %8s %6s %8s\n", "seed", "outcome", "width_mm",
+    std::printf("%-4s %-26s %8s %10s %9s %8s %6s %8s\n", "seed", "outcome", "width_mm",
                 "plane_rms_mm", "coverage", "normal", "iters", "time_ms");
   }
   int ok = 0;
@@ -138,9 +138,12 @@ int RunFit(const FitArgs& args) {
                           {"time_ms", ms}};
       std::printf("%s\n", j.dump().c_str());
     } else {
-      std::printf("%-4d %-22s %8.2f %10.3f %9.2f %8.4f %6d %8.2f\n", s,
-                  IsfOutcomeName(fit->outcome), fit->width * 1e3, fit->point_to_plane_rms * 1e3,
-                  fit->coverage, fit->normal_error, fit->total_iterations, ms);
+      std::printf("%-4d %-26s %8.2f %10.3f %9.2f %8.4f %6d %8.2f\n", s,
+                  fit->width_at_limit && fit->ok()
+                      ? absl::StrCat(IsfOutcomeName(fit->outcome), " (at width limit)").c_str()
+                      : std::string(IsfOutcomeName(fit->outcome)).c_str(),
+                  fit->width * 1e3, fit->point_to_plane_rms * 1e3, fit->coverage, fit->normal_error,
+                  fit->total_iterations, ms);
     }
   }
   if (args.json) {

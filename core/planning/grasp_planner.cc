@@ -170,7 +170,7 @@ bool SameGrasp(const GraspCandidate& a, const GraspCandidate& b, const PlannerOp
 
 std::string Describe(const std::string& reason) {
   if (reason.rfind("isf:", 0) == 0) return "ISF lost the surface (" + reason.substr(4) + ")";
-  if (reason == "width_limit") return "the parts are wider or thinner than the jaw range";
+  if (reason == "width_limit") return "the parts are wider or thinner than the jaw's stroke";
   if (reason == "low_coverage") return "too little of the fingertips touches the surface";
   if (reason == "poor_fit") return "the fingertips do not fit the surface closely enough";
   if (reason == "outside_roi") return "fits fall outside the region of interest";
@@ -323,13 +323,37 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   for (size_t i = 0; i < accepted.size(); ++i) accepted[i].rank = static_cast<int>(i);
   result.grasps = std::move(accepted);
   if (result.grasps.empty()) {
-    auto most = std::max_element(result.rejections.begin(), result.rejections.end(),
-                                 [](const auto& a, const auto& b) { return a.second < b.second; });
-    result.no_grasp_reason =
-        most == result.rejections.end()
-            ? "no seed was evaluated (" + result.stop_reason + ")"
-            : absl::StrCat("no grasp found in ", result.isf_runs,
-                           " ISF runs: ", Describe(most->first), " (", most->second, " runs)");
+    // The most common reason among the fits that got furthest: a fit that converged and then
+    // failed a check says more about the scene than the many seeds that never found a surface.
+    const auto by_count = [](const auto& a, const auto& b) { return a.second < b.second; };
+    std::map<std::string, int> converged;
+    int lost = 0;
+    for (const auto& [reason, count] : result.rejections) {
+      if (reason.rfind("isf:", 0) == 0) {
+        lost += count;
+      } else {
+        converged[reason] = count;
+      }
+    }
+    const std::map<std::string, int>& pool = converged.empty() ? result.rejections : converged;
+    auto most = std::max_element(pool.begin(), pool.end(), by_count);
+    if (most == pool.end()) {
+      result.no_grasp_reason =
+          result.isf_runs == 0 &&
+                  (result.stop_reason == "time_budget" || result.stop_reason == "deadline")
+              ? absl::StrCat("no ISF run started: scene preparation took ",
+                             static_cast<int>(result.prepare_ms), " ms of the ",
+                             static_cast<int>(o.time_budget_s * 1e3),
+                             " ms budget (try --roi, a coarser scene_voxel or a larger budget)")
+              : "no seed was evaluated (" + result.stop_reason + ")";
+    } else {
+      result.no_grasp_reason =
+          absl::StrCat("no grasp found in ", result.isf_runs, " ISF runs: ", Describe(most->first),
+                       " (", most->second, " runs)");
+      if (!converged.empty() && lost > 0) {
+        absl::StrAppend(&result.no_grasp_reason, "; ", lost, " more runs lost the surface");
+      }
+    }
   }
   result.total_ms = Ms(control.start, Clock::now());
   return result;

@@ -187,6 +187,25 @@ TEST(GraspPlannerTest, ATableAloneGivesNoGraspAndSaysWhy) {
   EXPECT_THAT(result->no_grasp_reason, ::testing::HasSubstr("no grasp found in 40 ISF runs"));
 }
 
+TEST(GraspPlannerTest, APartThinnerThanTheStrokeIsNamedAsTheReason) {
+  // A 6 mm plate, 0.5 m in front of the camera, against the 10-30 mm jaw: many seeds never find
+  // a surface, but the fits that converge stop at the width limit, and that is what the user
+  // needs to hear.
+  const GraspPlanner planner;
+  PlanRequest request = ShaftRequest();
+  request.cloud = testing::SlabFaces(0.006, 0.06, 0.001);
+  request.cloud.points.colwise() += Eigen::Vector3d(0.0, 0.0, 0.5);
+  request.cloud.sensor_origin = Eigen::Vector3d::Zero();
+  request.options.max_isf_runs = 60;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_TRUE(result->grasps.empty());
+  EXPECT_GT(result->rejections.count("width_limit"), 0u);
+  EXPECT_THAT(result->no_grasp_reason, ::testing::HasSubstr("stroke"));
+}
+
 TEST(GraspPlannerTest, BadInputIsAnErrorNamingIt) {
   const GraspPlanner planner;
   PlanRequest empty_roi = ShaftRequest();
