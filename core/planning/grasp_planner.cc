@@ -28,6 +28,12 @@ struct SeedEvaluation {
 
 // Regret of a seed for the guided sampling: fitting error, collision and reachability
 // (paper Sec. III-B.2), each in [0, 1]; ISF losing the surface is the worst outcome.
+// Regret reported for a seed skipped because it starts on an accepted grasp.
+constexpr double kDuplicateRegret = 0.75;
+// Proposals (ISF runs plus skipped seeds) per ISF run of the budget before the explorer counts
+// as exhausted.
+constexpr int kMaxProposalsPerRun = 4;
+
 double Regret(double fit_term, bool collision, bool unreachable) {
   return std::clamp(
       0.5 * fit_term + 0.3 * (collision ? 1.0 : 0.0) + 0.2 * (unreachable ? 1.0 : 0.0), 0.0, 1.0);
@@ -191,6 +197,10 @@ absl::Status Validate(const PlannerOptions& o) {
     return absl::InvalidArgumentError(
         absl::StrCat("batch_size must be in [1, 256], got ", o.batch_size));
   }
+  if (!(o.skip_seeds_near_grasps >= 0.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("skip_seeds_near_grasps must be >= 0, got ", o.skip_seeds_near_grasps));
+  }
   if (!(o.time_budget_s > 0.0)) {
     return absl::InvalidArgumentError(
         absl::StrCat("time_budget_s must be > 0, got ", o.time_budget_s));
@@ -252,6 +262,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   result.scene_points = scene.cloud().size();
   result.prepare_ms = scene.prepare_ms();
   std::vector<GraspCandidate> accepted;
+  int proposed = 0;
   result.stop_reason = "isf_budget";
   while (true) {
     if (static_cast<int>(accepted.size()) >= o.max_grasps) {
@@ -268,11 +279,33 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
           control.deadline && *control.deadline <= deadline ? "deadline" : "time_budget";
       break;
     }
-    const std::vector<Seed> seeds =
-        ex->Propose(std::min(o.batch_size, o.max_isf_runs - result.isf_runs));
+    std::vector<Seed> seeds = ex->Propose(std::min(o.batch_size, o.max_isf_runs - result.isf_runs));
     if (seeds.empty()) {
       result.stop_reason = "explorer_exhausted";
       break;
+    }
+    proposed += static_cast<int>(seeds.size());
+    if (o.skip_seeds_near_grasps > 0.0 && !accepted.empty()) {
+      // A seed starting on an accepted grasp converges back onto it (a duplicate): tell the
+      // explorer as if it had, and spend the ISF run elsewhere.
+      const double r2 = o.skip_seeds_near_grasps * o.skip_seeds_near_grasps;
+      std::erase_if(seeds, [&](const Seed& seed) {
+        const bool near = std::any_of(accepted.begin(), accepted.end(), [&](const auto& a) {
+          return (a.X_CG.translation() - seed.X_CG.translation()).squaredNorm() < r2;
+        });
+        if (near) {
+          ++result.skipped_seeds;
+          ex->Report(seed, kDuplicateRegret);
+        }
+        return near;
+      });
+      if (seeds.empty()) {
+        if (proposed >= kMaxProposalsPerRun * o.max_isf_runs) {
+          result.stop_reason = "explorer_exhausted";
+          break;
+        }
+        continue;
+      }
     }
     std::vector<SeedEvaluation> evaluations(seeds.size());
     auto run = [&](int i) {
@@ -299,7 +332,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
                         [&](const GraspCandidate& a) { return SameGrasp(a, e.grasp, o); });
         if (duplicate) {
           ++result.duplicates;
-          ex->Report(seeds[i], std::min(1.0, e.regret + 0.25));
+          ex->Report(seeds[i], std::min(1.0, e.regret + 0.25));  // Like kDuplicateRegret.
           continue;
         }
         const int from_region = static_cast<int>(

@@ -43,6 +43,9 @@ struct PlannerOptions {
   /// Two grasps closer than this (m and rad) are the same grasp; the later one is dropped.
   double dedup_distance = 0.005;
   double dedup_angle = 0.2617993877991494;  ///< 15°.
+  /// Seeds starting closer than this to an accepted grasp's origin are skipped (they converge
+  /// back onto it), metres; 0 runs every seed.
+  double skip_seeds_near_grasps = 0.005;
   /// Fingers are mirror images: a grasp turned by π about its approach axis is the same grasp.
   bool symmetric_fingers = true;
   /// Fit error at which the score is 0.5 (score = 1 / (1 + fit_error / score_fit_error)), m².
@@ -104,6 +107,7 @@ struct PlanResult {
   std::map<std::string, int>
       rejections;  ///< Reason -> count (isf:*, width_limit, collision:*, ...).
   int duplicates = 0;
+  int skipped_seeds = 0;  ///< Seeds not run: they started on an accepted grasp.
   int input_points = 0;
   int scene_points = 0;
   double prepare_ms = 0.0;

@@ -68,6 +68,8 @@ const std::vector<Entry>& Entries() {
       FITGRASP_REAL("reach_cone_half_angle", reach_cone_half_angle, 0.0, 3.1416,
                     "largest approach angle from the approach axis, rad"),
       FITGRASP_REAL("dedup_distance", dedup_distance, 0.0, 1.0, "same-grasp distance, m"),
+      FITGRASP_REAL("skip_seeds_near_grasps", skip_seeds_near_grasps, 0.0, 0.1,
+                    "skip seeds starting this close to an accepted grasp, m (0 = off)"),
       FITGRASP_REAL("dedup_angle", dedup_angle, 0.0, 3.1416, "same-grasp angle, rad"),
       FITGRASP_REAL("noise_allowance_factor", noise_allowance_factor, 0.0, 20.0,
                     "contact allowance as a multiple of the fit's RMS"),

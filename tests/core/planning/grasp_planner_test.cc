@@ -103,6 +103,21 @@ TEST(GraspPlannerTest, SameSeedGivesTheSameGraspsWithOrWithoutAPool) {
   EXPECT_EQ(a->isf_runs, b->isf_runs);
 }
 
+TEST(GraspPlannerTest, SeedsStartingOnAnAcceptedGraspAreSkipped) {
+  const GraspPlanner planner;
+  PlanRequest skip = ShaftRequest();
+  PlanRequest run_all = ShaftRequest();
+  run_all.options.skip_seeds_near_grasps = 0.0;
+
+  const auto skipped = planner.Plan(DefaultGripper(), DefaultVolume(), skip);
+  const auto all = planner.Plan(DefaultGripper(), DefaultVolume(), run_all);
+
+  ASSERT_TRUE(skipped.ok() && all.ok());
+  EXPECT_GT(skipped->skipped_seeds, 0);
+  EXPECT_EQ(all->skipped_seeds, 0);
+  EXPECT_EQ(skipped->grasps.size(), all->grasps.size());
+}
+
 TEST(GraspPlannerTest, StopsAtTheDeadline) {
   const GraspPlanner planner;
   PlanControl control;
