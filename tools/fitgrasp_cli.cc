@@ -339,6 +339,7 @@ int RunPlan(const PlanArgs& args) {
                                           {"explorer", result->explorer},
                                           {"isf_runs", result->isf_runs},
                                           {"duplicates", result->duplicates},
+                                          {"skipped_seeds", result->skipped_seeds},
                                           {"rejections", rejections},
                                           {"stop_reason", result->stop_reason},
                                           {"no_grasp_reason", result->no_grasp_reason},
