@@ -164,8 +164,8 @@ void BM_Throughput(benchmark::State& state) {
   constexpr int kPlansPerClient = 4;
   const int clients = static_cast<int>(state.range(0));
   const ServicePlanRequest request = FirstGraspRequest();
-  std::vector<std::unique_ptr<client::GraspClient>> stubs;
-  for (int i = 0; i < clients; ++i) stubs.push_back(NewClient());
+  std::vector<std::unique_ptr<client::GraspClient>> thread_clients;
+  for (int i = 0; i < clients; ++i) thread_clients.push_back(NewClient());
   int64_t plans = 0;
   for (auto _ : state) {
     std::atomic<int> failed{0};
@@ -174,7 +174,7 @@ void BM_Throughput(benchmark::State& state) {
     for (int i = 0; i < clients; ++i) {
       threads.emplace_back([&, i] {
         for (int k = 0; k < kPlansPerClient; ++k) {
-          if (!stubs[static_cast<size_t>(i)]->Plan(request).ok()) failed.fetch_add(1);
+          if (!thread_clients[static_cast<size_t>(i)]->Plan(request).ok()) failed.fetch_add(1);
         }
       });
     }

@@ -5,12 +5,14 @@
 set -euo pipefail
 
 PACKAGES=(
-  # toolchain
-  build-essential cmake ninja-build ccache pkg-config git
+  # toolchain (clang-format: scripts/test.sh checks formatting; Debian 12's is version 14)
+  build-essential cmake ninja-build ccache pkg-config git clang-format
   # RPC
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler grpc-proto libssl-dev
   # geometry, collision, vision, logging, config
-  libeigen3-dev libnanoflann-dev libpcl-dev libfcl-dev liboctomap-dev libopencv-dev
+  # (mpi-default-dev: CMakeLists.txt calls find_package(MPI) for PCL's VTK; do not rely on
+  # libpcl-dev pulling it in)
+  libeigen3-dev libnanoflann-dev libpcl-dev mpi-default-dev libfcl-dev liboctomap-dev libopencv-dev
   libspdlog-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libabsl-dev
   prometheus-cpp-dev
   # tests and benchmarks
