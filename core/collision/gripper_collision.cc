@@ -177,20 +177,30 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> GripperCollisionModel::PartAabb(
   return {world.min(), world.max()};
 }
 
-std::vector<int> GripperCollisionModel::CollidingParts(const Eigen::Isometry3d& X_WG, double width,
-                                                       const fcl::CollisionObjectd& other,
-                                                       unsigned part_mask) const {
-  std::vector<int> hits;
+int GripperCollisionModel::FirstCollidingPart(const Eigen::Isometry3d& X_WG, double width,
+                                              const fcl::CollisionObjectd& other,
+                                              unsigned part_mask, int first) const {
   const fcl::AABBd& other_box = other.getAABB();
   const fcl::CollisionRequestd request(/*num_max_contacts=*/1, /*enable_contact=*/false);
-  for (int part = 0; part < num_parts(); ++part) {
+  for (int part = first; part < num_parts(); ++part) {
     if ((MaskOf(impl_->parts[part].kind) & part_mask) == 0u) continue;
     const auto [min_W, max_W] = PartAabb(part, X_WG, width);
     if (!Overlap(min_W, max_W, other_box.min_, other_box.max_)) continue;
     fcl::CollisionResultd result;
     fcl::collide(impl_->geometry[part].geometry.get(), X_WG * impl_->PoseInG(part, width),
                  other.collisionGeometry().get(), other.getTransform(), request, result);
-    if (result.isCollision()) hits.push_back(part);
+    if (result.isCollision()) return part;
+  }
+  return -1;
+}
+
+std::vector<int> GripperCollisionModel::CollidingParts(const Eigen::Isometry3d& X_WG, double width,
+                                                       const fcl::CollisionObjectd& other,
+                                                       unsigned part_mask) const {
+  std::vector<int> hits;
+  for (int part = FirstCollidingPart(X_WG, width, other, part_mask, 0); part >= 0;
+       part = FirstCollidingPart(X_WG, width, other, part_mask, part + 1)) {
+    hits.push_back(part);
   }
   return hits;
 }
@@ -198,18 +208,7 @@ std::vector<int> GripperCollisionModel::CollidingParts(const Eigen::Isometry3d& 
 bool GripperCollisionModel::CollidesWith(const Eigen::Isometry3d& X_WG, double width,
                                          const fcl::CollisionObjectd& other,
                                          unsigned part_mask) const {
-  const fcl::AABBd& other_box = other.getAABB();
-  const fcl::CollisionRequestd request(/*num_max_contacts=*/1, /*enable_contact=*/false);
-  for (int part = 0; part < num_parts(); ++part) {
-    if ((MaskOf(impl_->parts[part].kind) & part_mask) == 0u) continue;
-    const auto [min_W, max_W] = PartAabb(part, X_WG, width);
-    if (!Overlap(min_W, max_W, other_box.min_, other_box.max_)) continue;
-    fcl::CollisionResultd result;
-    fcl::collide(impl_->geometry[part].geometry.get(), X_WG * impl_->PoseInG(part, width),
-                 other.collisionGeometry().get(), other.getTransform(), request, result);
-    if (result.isCollision()) return true;
-  }
-  return false;
+  return FirstCollidingPart(X_WG, width, other, part_mask, 0) >= 0;
 }
 
 std::vector<int> GripperCollisionModel::PartsContaining(const Eigen::Isometry3d& X_WG, double width,

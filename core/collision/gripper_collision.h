@@ -106,6 +106,9 @@ class GripperCollisionModel {
                                                        double width) const;
 
  private:
+  // The first part at index >= `first` (in `part_mask`) that collides with `other`, or -1.
+  int FirstCollidingPart(const Eigen::Isometry3d& X_WG, double width,
+                         const fcl::CollisionObjectd& other, unsigned part_mask, int first) const;
   class Impl;
   explicit GripperCollisionModel(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
