@@ -76,8 +76,6 @@ class SceneCollisionChecker {
                          double width, const CollisionCheckOptions& options = {}) const;
 
   int size() const { return static_cast<int>(points_.cols()); }
-  /// Obstacle point `i` (as in CollisionVerdict::point), frame C.
-  Eigen::Vector3d point(int i) const { return points_.col(i); }
 
  private:
   // Calls visit(i) for the obstacle points in the grid cells overlapping `box` (frame C) until
