@@ -106,7 +106,9 @@ const std::vector<Entry>& Entries() {
                    "obstacle points needed inside a part to call it a collision"),
       FITGRASP_REAL("scene_voxel", scene.voxel, 0.0, 0.05, "voxel the cloud is thinned on, m"),
       FITGRASP_FLAG("fit_bin_contents_only", scene.fit_bin_contents_only,
-                    "with a bin model, fit only the bin's contents and floor (0/1)"),
+                    "with a bin model, fit only the bin's contents (0/1)"),
+      FITGRASP_REAL("isf_floor_band", scene.isf_floor_band, 0.0, 0.005,
+                    "points this close to the floor are not fitted (widened to 3 sigma), m"),
       FITGRASP_FLAG("side_completion", scene.side_completion.enabled,
                     "virtual walls below sharp part edges (0/1)"),
   };

@@ -1,7 +1,9 @@
 #include "core/planning/planning_scene.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <vector>
 
 #include "absl/strings/str_format.h"
 
@@ -28,12 +30,51 @@ bool InsideBin(const BinModel& bin, double wall_margin, double floor_margin, dou
 // Below the floor by this much still counts as the floor (noise), metres.
 constexpr double kFloorDepthTolerance = 0.005;
 
+// The floor band left out of the ISF surface: max(isf_floor_band, isf_floor_band_sigmas · σ̂),
+// at most kFloorDepthTolerance, where σ̂ = 1.4826 · MAD of the signed distances of the points
+// within kFloorDepthTolerance of the plane (floor noise; parts touching the floor are few of them).
+// Distances are measured toward the sensor.
+// Without a bin model the plane is only a support (a table) when next to nothing lies behind
+// it: the dominant plane of a scene may also be a large face of a part.
+double FloorBand(const PointCloud& cloud, const PlaneFit& plane, bool is_bin_floor,
+                 const Eigen::Vector3d& sensor, const ScenePreparationOptions& o) {
+  if (!(o.isf_floor_band > 0.0)) return 0.0;
+  const double side = plane.normal.dot(sensor) + plane.offset < 0.0 ? -1.0 : 1.0;
+  std::vector<double> h;
+  int behind = 0;
+  for (int i = 0; i < cloud.size(); ++i) {
+    const double d = side * (plane.normal.dot(cloud.points.col(i)) + plane.offset);
+    if (std::abs(d) < kFloorDepthTolerance) h.push_back(d);
+    if (d <= -kFloorDepthTolerance) ++behind;
+  }
+  if (!is_bin_floor && behind > cloud.size() / 100) return 0.0;
+  double band = o.isf_floor_band;
+  if (h.size() >= 100) {
+    const auto mid = h.begin() + static_cast<long>(h.size() / 2);
+    std::nth_element(h.begin(), mid, h.end());
+    const double median = *mid;
+    for (double& d : h) d = std::abs(d - median);
+    std::nth_element(h.begin(), mid, h.end());
+    band = std::max(band, o.isf_floor_band_sigmas * 1.4826 * *mid);
+  }
+  return std::min(band, kFloorDepthTolerance);
+}
+
 }  // namespace
 
 absl::Status Validate(const ScenePreparationOptions& o) {
   if (!(o.voxel >= 0.0) || o.voxel > 0.05) {
     return absl::InvalidArgumentError(
         absl::StrFormat("scene.voxel must be in [0, 0.05] m, got %g", o.voxel));
+  }
+  if (!(o.isf_floor_band >= 0.0) || o.isf_floor_band > kFloorDepthTolerance) {
+    return absl::InvalidArgumentError(
+        absl::StrFormat("scene.isf_floor_band must be in [0, %g] m, got %g", kFloorDepthTolerance,
+                        o.isf_floor_band));
+  }
+  if (!(o.isf_floor_band_sigmas >= 0.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "scene.isf_floor_band_sigmas must be >= 0, got %g", o.isf_floor_band_sigmas));
   }
   if (!(o.bin_sample_spacing > 0.0) || !(o.obstacle_cell > 0.0)) {
     return absl::InvalidArgumentError(
@@ -140,16 +181,29 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
     }
   }
   times.region_ms = lap();
-  PointCloud surface;  // What ISF fits: the whole cloud, or the bin's contents and floor.
-  if (bin && options.fit_bin_contents_only) {
+  // What ISF fits: the whole cloud or the bin's contents, without the floor band.
+  const bool contents_only = bin && options.fit_bin_contents_only;
+  const Eigen::Vector3d sensor = cloud.sensor_origin.value_or(Eigen::Vector3d::Zero());
+  const double band = plane ? FloorBand(cloud, *plane, bin.has_value(), sensor, options) : 0.0;
+  PointCloud surface;
+  if (contents_only || band > 0.0) {
+    const double side = plane && plane->normal.dot(sensor) + plane->offset < 0.0 ? -1.0 : 1.0;
     std::vector<int> keep;
+    keep.reserve(static_cast<size_t>(cloud.size()));
     for (int i = 0; i < cloud.size(); ++i) {
-      if (InsideBin(*bin, options.bin_wall_margin, -kFloorDepthTolerance, options.bin_height_margin,
-                    cloud.points.col(i))) {
-        keep.push_back(i);
+      const Eigen::Vector3d p = cloud.points.col(i);
+      if (contents_only && !InsideBin(*bin, options.bin_wall_margin, -kFloorDepthTolerance,
+                                      options.bin_height_margin, p)) {
+        continue;
       }
+      if (band > 0.0) {  // Within the band above the floor or the noise just below it.
+        const double h = side * (plane->normal.dot(p) + plane->offset);
+        if (h < band && h > -kFloorDepthTolerance) continue;
+      }
+      keep.push_back(i);
     }
-    surface = SelectPoints(cloud, keep);
+    // A scene that is all floor keeps it: seeds there then fail honestly.
+    if (keep.size() >= 4) surface = SelectPoints(cloud, keep);
   }
   FITGRASP_ASSIGN_OR_RETURN(
       ScenePyramid pyramid,

@@ -25,7 +25,8 @@ struct ScenePreparationOptions {
   double bin_sample_spacing = 0.003;  ///< Spacing of the bin-model obstacle samples, metres.
   double obstacle_cell = 0.008;       ///< Collision grid cell, metres.
   /// Leave the dominant plane (bin floor, table) out of the seeding region: a floor is never
-  /// grasped, and k-means centres there waste ISF runs. It stays an obstacle and ISF surface.
+  /// grasped, and k-means centres there waste ISF runs. It stays an obstacle (and, with
+  /// isf_floor_band = 0, an ISF surface).
   bool exclude_support_plane = true;
   PlaneSegmentationOptions support_plane = {};
   /// The plane is fitted on the region thinned to this voxel (then inliers are taken from the
@@ -38,11 +39,25 @@ struct ScenePreparationOptions {
   /// Virtual walls below the sharp edges of parts (see CompleteOccludedSides), added to the
   /// fitting surface and the obstacles. Needs the support plane.
   SideCompletionOptions side_completion = {};
-  /// With a bin model, ISF fits against the bin's contents and floor only, not the whole cloud:
+  /// With a bin model, ISF fits against the bin's contents only, not the whole cloud:
   /// the walls, the rim and whatever is outside stay obstacles but are never a surface to
-  /// grasp, and the k-d tree pyramid is built over a fraction of the points. (Leaving the floor
-  /// out as well made light-clutter grasps fail the ground-truth check more: 5/14 vs 9/14.)
+  /// grasp, and the k-d tree pyramid is built over a fraction of the points. The floor: see
+  /// isf_floor_band.
   bool fit_bin_contents_only = true;
+  /// Past the paper: ISF fits the parts, not the floor under them. Points within this distance of
+  /// the support plane (bin floor or table), or just below it, are left out of the fitting
+  /// surface; they stay obstacles. Floor points beside a part pull the fits onto a few spots: on
+  /// the keyed shaft alone in the bin 98 of 128 ISF runs ended as duplicates with the floor in
+  /// the surface, 17 of 37 without it. A band thinner than the floor noise leaves a sprinkle of
+  /// floor points, worse than the whole floor (161 of 200 runs duplicates at 1 mm on a σ ≈ 0.9 mm
+  /// cloud), so it widens to isf_floor_band_sigmas × the floor's measured noise (robust σ of the
+  /// points within 5 mm of the plane), at most 5 mm. A band too wide cuts into the top faces of
+  /// thin parts (a 3 mm washer) and leaves a sprinkle of them: 2.75 mm passed 3 of 14 grasps on
+  /// light clutter, 2 mm 11 of 19. Ground truth on simulated bins, floor kept → 2 mm band: single
+  /// parts 78/87 → 80/90 grasps pass, light clutter 11/17 → 11/19, heavy 15/23 → 15/23. Metres,
+  /// [0, 0.005]; 0 keeps the floor.
+  double isf_floor_band = 0.002;
+  double isf_floor_band_sigmas = 2.0;  ///< >= 0.
 };
 
 /// Where the preparation of a scene spent its time, milliseconds.
@@ -50,7 +65,7 @@ struct ScenePreparationTimes {
   double thin_ms = 0.0;
   double normals_ms = 0.0;
   double region_ms = 0.0;  ///< ROI / bin crop, support-plane removal and side completion.
-  double index_ms = 0.0;   ///< ISF pyramid (k-d trees).
+  double index_ms = 0.0;   ///< ISF surface selection and pyramid (k-d trees).
   double obstacles_ms = 0.0;
   double total_ms = 0.0;
 };

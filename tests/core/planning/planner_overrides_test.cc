@@ -50,9 +50,10 @@ TEST(PlannerOverridesTest, BadValuesNameTheOptionAndTheRange) {
 TEST(PlannerOverridesTest, EveryListedOptionIsAccepted) {
   for (const PlannerOverrideInfo& info : ListPlannerOverrides()) {
     PlannerOptions options;
-    // 1 is inside every option's range (0/1 flags, counts, metres and radians alike).
+    // One of these is inside every option's range (0/1 flags, counts, metres and radians).
     EXPECT_TRUE(ApplyPlannerOverride(info.name, 1.0, &options).ok() ||
-                ApplyPlannerOverride(info.name, 0.01, &options).ok())
+                ApplyPlannerOverride(info.name, 0.01, &options).ok() ||
+                ApplyPlannerOverride(info.name, 0.001, &options).ok())
         << info.name;
   }
 }

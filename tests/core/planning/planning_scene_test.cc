@@ -1,5 +1,8 @@
 #include "core/planning/planning_scene.h"
 
+#include <cmath>
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "tests/testing/synthetic.h"
@@ -17,10 +20,12 @@ BinModel BinAroundTheShaft() {
 
 TEST(PlanningSceneTest, WithABinISFFitsOnlyTheContentsAndTheFloor) {
   const PointCloud cloud = testing::ShaftOnTable();
-  ScenePreparationOptions whole;
+  ScenePreparationOptions with_floor;
+  with_floor.isf_floor_band = 0.0;
+  ScenePreparationOptions whole = with_floor;
   whole.fit_bin_contents_only = false;
 
-  const auto contents = PlanningScene::Build(cloud, std::nullopt, BinAroundTheShaft());
+  const auto contents = PlanningScene::Build(cloud, std::nullopt, BinAroundTheShaft(), with_floor);
   const auto everything = PlanningScene::Build(cloud, std::nullopt, BinAroundTheShaft(), whole);
 
   ASSERT_TRUE(contents.ok() && everything.ok());
@@ -34,6 +39,51 @@ TEST(PlanningSceneTest, WithABinISFFitsOnlyTheContentsAndTheFloor) {
   EXPECT_LE(surface_B.row(1).cwiseAbs().maxCoeff(), 0.05);
   // The table stays an obstacle either way.
   EXPECT_EQ(contents->obstacles().size(), everything->obstacles().size());
+}
+
+// Height of every level-0 surface point above the bin floor (z_B).
+Eigen::ArrayXd SurfaceHeights(const PlanningScene& scene) {
+  return (BinAroundTheShaft().X_CB.inverse() * scene.pyramid().level(0).points).row(2).array();
+}
+
+TEST(PlanningSceneTest, TheFloorBandIsLeftOutOfTheSurfaceAndWidensWithFloorNoise) {
+  PointCloud cloud = testing::ShaftOnTable();
+  const auto with_floor =
+      PlanningScene::Build(cloud, std::nullopt, BinAroundTheShaft(), {.isf_floor_band = 0.0});
+  const auto clean = PlanningScene::Build(cloud, std::nullopt, BinAroundTheShaft());
+  ASSERT_TRUE(with_floor.ok() && clean.ok());
+  EXPECT_LT(SurfaceHeights(*with_floor).minCoeff(), 1e-4);
+  EXPECT_GE(SurfaceHeights(*clean).minCoeff(), 0.002);  // The default band.
+  EXPECT_LT(clean->pyramid().level(0).points.cols(), with_floor->pyramid().level(0).points.cols());
+  // Everything stays an obstacle.
+  EXPECT_EQ(clean->obstacles().size(), with_floor->obstacles().size());
+
+  // Floor noise of σ = 1.5 mm along the camera axis: the band grows to 2σ = 3 mm (ShaftOnTable's
+  // table is the plane z = 0.5 in C).
+  std::mt19937 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.0015);
+  for (int i = 0; i < cloud.size(); ++i) {
+    if (std::abs(cloud.points(2, i) - 0.5) < 1e-6) cloud.points(2, i) += noise(rng);
+  }
+  const auto noisy = PlanningScene::Build(cloud, std::nullopt, BinAroundTheShaft());
+  ASSERT_TRUE(noisy.ok());
+  EXPECT_GE(SurfaceHeights(*noisy).minCoeff(), 0.0028);
+  EXPECT_LT(SurfaceHeights(*noisy).minCoeff(), 0.006);
+}
+
+TEST(PlanningSceneTest, WithoutABinOnlyASupportingPlaneIsLeftOutOfTheSurface) {
+  // On a table the table goes. A slab's front face is the dominant plane too, but its back
+  // face lies behind it: not a support, so both faces stay a surface.
+  const auto table = PlanningScene::Build(testing::ShaftOnTable(), std::nullopt, std::nullopt);
+  PointCloud slab = testing::SlabFaces(0.006, 0.06, 0.001);
+  slab.points.colwise() += Eigen::Vector3d(0.0, 0.0, 0.5);
+  slab.sensor_origin = Eigen::Vector3d::Zero();
+  const auto plate = PlanningScene::Build(slab, std::nullopt, std::nullopt);
+
+  ASSERT_TRUE(table.ok() && plate.ok());
+  ASSERT_TRUE(table->support_plane().has_value());
+  EXPECT_LT(table->pyramid().level(0).points.cols(), table->cloud().size() / 2);
+  EXPECT_EQ(plate->pyramid().level(0).points.cols(), plate->cloud().size());
 }
 
 }  // namespace
