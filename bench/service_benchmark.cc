@@ -8,6 +8,7 @@
 // BM_FirstGrasp/in_process: Plan() call to the first grasp callback, in this process.
 // BM_FirstGrasp/service: client call (request encoding included) to the first grasp decoded.
 // After the run the medians and their difference, the service overhead, are printed.
+// BM_EncodeRequest, BM_DecodeCloud: the client's and the server's conversions of the cloud.
 // BM_Throughput/clients:N: N client threads each planning back to back; plans/s.
 #include <benchmark/benchmark.h>
 
@@ -158,6 +159,21 @@ void BM_EncodeRequest(benchmark::State& state) {
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 BENCHMARK(BM_EncodeRequest)->Unit(benchmark::kMillisecond);
+
+// What the server does to the received cloud before planning: float32 bytes to checked doubles.
+void BM_DecodeCloud(benchmark::State& state) {
+  v1::PlanRequest message;
+  convert::ToProto(FirstGraspRequest(), &message);
+  for (auto _ : state) {
+    auto cloud = convert::CloudFromProto(message.cloud(), 1'000'000);
+    if (!cloud.ok()) {
+      state.SkipWithError("cloud does not decode");
+      return;
+    }
+    benchmark::DoNotOptimize(cloud->points.data());
+  }
+}
+BENCHMARK(BM_DecodeCloud)->Unit(benchmark::kMillisecond);
 
 // N clients (one channel each), each planning `kPlansPerClient` times back to back.
 void BM_Throughput(benchmark::State& state) {

@@ -5,6 +5,7 @@
 //
 // Exit codes: 0 after a clean drain (SIGTERM or SIGINT), 2 for a bad config or command line,
 // 1 when the server cannot start (port in use, gripper folder errors).
+#include <malloc.h>
 #include <pthread.h>
 #include <signal.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -22,6 +23,25 @@
 #include "server/server_config.h"
 
 namespace {
+
+// Keeps freed memory in the process for the next plan instead of handing it back to the kernel.
+// Every plan allocates fresh buffers the size of its cloud (the request's bytes on a gRPC thread,
+// the decoded doubles and the scene on a plan thread). With glibc's default, dynamic thresholds
+// those pages went back to the kernel after each plan (trimmed arena tops, large blocks mapped
+// afresh) and were faulted in again by the next one: about 1,470 page faults per 150k-point plan
+// with normals, 16 with these settings (bench/service_benchmark, perf stat on the server). A
+// fault costs about 10 us on the 2-core VM, so that was most of the 13 ms service overhead and
+// of its spread. Blocks below kMmapThreshold now come from the arenas and are reused, and each
+// arena keeps up to kTrimThreshold of free memory mapped: the resident size stays near the peak
+// of the largest plans served so far.
+void RetainFreedMemory() {
+  constexpr int kMmapThreshold = 32 << 20;   // glibc's largest allowed value (64-bit).
+  constexpr int kTrimThreshold = 256 << 20;  // Free memory an arena keeps before trimming.
+  if (mallopt(M_MMAP_THRESHOLD, kMmapThreshold) != 1 ||
+      mallopt(M_TRIM_THRESHOLD, kTrimThreshold) != 1) {
+    std::fprintf(stderr, "fitgrasp-server: mallopt refused the memory thresholds\n");
+  }
+}
 
 // Writes "grpc_port=N\nmetrics_port=M\n" to `path` atomically (a reader never sees half).
 bool WritePortFile(const std::string& path, int port, int metrics_port) {
@@ -53,6 +73,7 @@ int main(int argc, char** argv) {
                  "Write the bound ports (grpc_port=N, metrics_port=M) here once serving");
   app.add_option("--log-level", log_level, "Overrides logging.level");
   CLI11_PARSE(app, argc, argv);
+  RetainFreedMemory();  // Before any thread or large allocation exists.
 
   // SIGTERM and SIGINT are blocked in every thread (all are created after this line) and taken
   // by the main thread with sigwait: nothing runs in signal context, and the drain runs here.
