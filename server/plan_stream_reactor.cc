@@ -50,6 +50,7 @@ void PlanStreamReactor::Run() {
                                        convert::ToProto(grasp, index, message.mutable_candidate());
                                        Push(std::move(message));
                                      });
+  PlannerReturned();
   if (!reply.ok()) {
     Complete(ToGrpcStatus(reply.status()));
     return;
@@ -58,6 +59,14 @@ void PlanStreamReactor::Run() {
   convert::ToProto(*reply, summary.mutable_summary());
   Push(std::move(summary));
   Complete(grpc::Status::OK);
+}
+
+void PlanStreamReactor::PlannerReturned() {
+  std::lock_guard<std::mutex> lock(mu_);
+  planner_returned_ = true;
+  if (!cancelled_at_) return;
+  service_->metrics->ObserveCancelStop(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - *cancelled_at_).count());
 }
 
 void PlanStreamReactor::Push(v1::PlanGraspsResponse message) {
@@ -106,7 +115,9 @@ void PlanStreamReactor::Complete(const grpc::Status& status) {
 void PlanStreamReactor::OnCancel() {
   cancel_.store(true);
   std::lock_guard<std::mutex> lock(mu_);
-  reported_code_ = CancelledCode(call_, std::chrono::steady_clock::now());
+  const std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now();
+  reported_code_ = CancelledCode(call_, now);
+  if (started_ && !planner_returned_ && !cancelled_at_) cancelled_at_ = now;
   pending_.clear();
   // A call still in the queue ends now; a running plan stops at its next batch and finishes.
   if (!started_ && !finished_) {

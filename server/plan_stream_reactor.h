@@ -1,9 +1,11 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include <grpcpp/server_context.h>
 #include <grpcpp/support/server_callback.h>
@@ -40,6 +42,8 @@ class PlanStreamReactor final : public grpc::ServerWriteReactor<v1::PlanGraspsRe
 
   // Runs on a plan thread.
   void Run();
+  // The planner returned: records how long it ran on after OnCancel, if it was cancelled.
+  void PlannerReturned();
   // Queues `message`, or writes it now when no write is outstanding.
   void Push(v1::PlanGraspsResponse message);
   // Finishes with `status` once the queued messages are written.
@@ -65,6 +69,8 @@ class PlanStreamReactor final : public grpc::ServerWriteReactor<v1::PlanGraspsRe
   bool started_ = false;   // The pool task began.
   bool complete_ = false;  // The planner returned.
   bool finished_ = false;  // Finish was called.
+  bool planner_returned_ = false;
+  std::optional<std::chrono::steady_clock::time_point> cancelled_at_;  // OnCancel while planning.
   grpc::Status final_status_;
   grpc::StatusCode reported_code_ = grpc::StatusCode::OK;
   int written_ = 0;

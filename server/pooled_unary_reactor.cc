@@ -34,13 +34,20 @@ void PooledUnaryReactor::Run() {
   service_->metrics->SetQueueDepth(static_cast<double>(service_->plan_pool->queued()));
   const grpc::Status status = work_(cancel_);
   std::lock_guard<std::mutex> lock(mu_);
+  work_returned_ = true;
+  if (cancelled_at_) {
+    service_->metrics->ObserveCancelStop(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - *cancelled_at_).count());
+  }
   if (!finished_) FinishNow(status);
 }
 
 void PooledUnaryReactor::OnCancel() {
   cancel_.store(true);
   std::lock_guard<std::mutex> lock(mu_);
-  reported_code_ = CancelledCode(call_, std::chrono::steady_clock::now());
+  const std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now();
+  reported_code_ = CancelledCode(call_, now);
+  if (started_ && !work_returned_ && !cancelled_at_) cancelled_at_ = now;
   if (!started_ && !finished_) {
     FinishNow(grpc::Status(grpc::StatusCode::CANCELLED, "cancelled while queued"));
   }

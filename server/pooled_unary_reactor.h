@@ -1,9 +1,11 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <grpcpp/server_context.h>
@@ -46,6 +48,8 @@ class PooledUnaryReactor final : public grpc::ServerUnaryReactor {
   bool admitted_ = false;
   bool started_ = false;
   bool finished_ = false;
+  bool work_returned_ = false;
+  std::optional<std::chrono::steady_clock::time_point> cancelled_at_;  // OnCancel while working.
   grpc::StatusCode reported_code_ = grpc::StatusCode::OK;
 };
 

@@ -111,6 +111,12 @@ ServiceMetrics::ServiceMetrics() : registry_(std::make_shared<prometheus::Regist
                           .Help("From the request's arrival to the first grasp found")
                           .Register(*registry_)
                           .Add({}, TimeBuckets());
+  cancel_stop_ =
+      &prometheus::BuildHistogram()
+           .Name("fitgrasp_cancel_stop_seconds")
+           .Help("From the cancel of a running plan (or registration) to the end of its work")
+           .Register(*registry_)
+           .Add({}, TimeBuckets());
   isf_runs_ = &prometheus::BuildCounter()
                    .Name("fitgrasp_isf_runs_total")
                    .Help("ISF runs done by all plans")
@@ -182,5 +188,7 @@ void ServiceMetrics::ObservePlan(double seconds, const std::string& stop_reason,
 }
 
 void ServiceMetrics::ObserveFirstCandidate(double seconds) { first_candidate_->Observe(seconds); }
+
+void ServiceMetrics::ObserveCancelStop(double seconds) { cancel_stop_->Observe(seconds); }
 
 }  // namespace fitgrasp::server

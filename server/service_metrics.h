@@ -24,6 +24,7 @@ namespace fitgrasp::server {
 ///   fitgrasp_plan_queue_wait_seconds            arrival to the start of planning (histogram)
 ///   fitgrasp_plan_seconds                       arrival to the end of planning (histogram)
 ///   fitgrasp_first_candidate_seconds            arrival to the first grasp found (histogram)
+///   fitgrasp_cancel_stop_seconds                cancel of a running call to its end (histogram)
 ///   fitgrasp_plans_total{stop_reason}           finished plans by why they stopped
 ///   fitgrasp_isf_runs_total                     ISF runs done by all plans
 ///   fitgrasp_candidates_total                   grasps found by all plans
@@ -45,6 +46,9 @@ class ServiceMetrics {
   void ObserveQueueWait(double seconds);
   void ObservePlan(double seconds, const std::string& stop_reason, int isf_runs, int candidates);
   void ObserveFirstCandidate(double seconds);
+  /// A running plan or registration was cancelled (client cancel, deadline, shutdown) and its work
+  /// returned `seconds` later.
+  void ObserveCancelStop(double seconds);
 
  private:
   ServiceMetrics();
@@ -60,6 +64,7 @@ class ServiceMetrics {
   prometheus::Histogram* queue_wait_ = nullptr;
   prometheus::Histogram* plan_time_ = nullptr;
   prometheus::Histogram* first_candidate_ = nullptr;
+  prometheus::Histogram* cancel_stop_ = nullptr;
   prometheus::Counter* isf_runs_ = nullptr;
   prometheus::Counter* candidates_ = nullptr;
 };

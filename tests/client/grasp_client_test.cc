@@ -100,32 +100,18 @@ TEST(GraspClientTest, UnreachableServerIsUnavailable) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 9.0);
 }
 
-class GraspClientServerTest : public ::testing::Test {
+class GraspClientServerTest : public testing::SharedServerTest {
  protected:
-  static void SetUpTestSuite() {
-    auto started = testing::ServerProcess::Start();
-    ASSERT_THAT(started, IsOk());
-    server_ = started->release();
-  }
-  static void TearDownTestSuite() {
-    if (server_ != nullptr) {
-      EXPECT_EQ(server_->Stop(), 0) << server_->Log();
-    }
-    delete server_;
-    server_ = nullptr;
-  }
   void SetUp() override {
-    ASSERT_NE(server_, nullptr);
-    auto created = GraspClient::Create({.target = server_->address()});
+    SharedServerTest::SetUp();
+    if (HasFatalFailure()) return;
+    auto created = GraspClient::Create({.target = server().address()});
     ASSERT_THAT(created, IsOk());
     client_ = *std::move(created);
   }
 
-  static testing::ServerProcess* server_;
   std::unique_ptr<GraspClient> client_;
 };
-
-testing::ServerProcess* GraspClientServerTest::server_ = nullptr;
 
 TEST_F(GraspClientServerTest, IteratorReadsEveryGraspThenTheRankedReply) {
   const auto stream = client_->StartPlanGrasps(ShaftRequest(), {.request_id = "client-test-1"});
@@ -155,7 +141,7 @@ TEST_F(GraspClientServerTest, AbandonedStreamIsCancelled) {
   }
 
   EXPECT_THAT(client_->Plan(ShaftRequest(1)), IsOk());
-  const auto metrics = server_->ScrapeMetrics();
+  const auto metrics = server().ScrapeMetrics();
   ASSERT_THAT(metrics, IsOk());
   EXPECT_GE(testing::MetricValue(*metrics, "fitgrasp_rpcs_total",
                                  {{"method", "PlanGrasps"}, {"code", "CANCELLED"}}),
@@ -191,7 +177,7 @@ TEST_F(GraspClientServerTest, CliPlansThroughTheServerWithTheSameOutput) {
       "plan", "--cloud",        cloud, "--json",        "--quiet", "--seed", "5", "--max-grasps",
       "4",    "--max-isf-runs", "80",  "--time-budget", "30"};
   std::vector<std::string> remote_args = args;
-  remote_args.insert(remote_args.end(), {"--server", server_->address()});
+  remote_args.insert(remote_args.end(), {"--server", server().address()});
 
   const auto local = testing::RunCommand(testing::CliBinary(), args, 120.0);
   const auto remote = testing::RunCommand(testing::CliBinary(), remote_args, 120.0);
@@ -221,7 +207,7 @@ TEST_F(GraspClientServerTest, CliPlansThroughTheServerWithTheSameOutput) {
 TEST_F(GraspClientServerTest, CliReportsServerErrors) {
   const auto run = testing::RunCommand(
       testing::CliBinary(),
-      {"plan", "--cloud", "/nonexistent/cloud.pcd", "--server", server_->address()}, 60.0);
+      {"plan", "--cloud", "/nonexistent/cloud.pcd", "--server", server().address()}, 60.0);
 
   EXPECT_NE(run.exit_code, 0);
   EXPECT_THAT(run.output, HasSubstr("/nonexistent/cloud.pcd"));

@@ -156,28 +156,14 @@ std::vector<BadPlan> BadPlans() {
   };
 }
 
-// One server per test suite, talked to through raw stubs.
-class BadInputFixture : public ::testing::Test {
+// One server per test suite, talked to through raw stubs (one channel per test).
+class BadInputFixture : public testing::SharedServerTest {
  protected:
-  static void SetUpTestSuite() {
-    auto started = testing::ServerProcess::Start();
-    ASSERT_THAT(started, IsOk());
-    server_ = started->release();
-    channel_ = new std::shared_ptr<grpc::Channel>(
-        grpc::CreateChannel(server_->address(), grpc::InsecureChannelCredentials()));
-  }
-  static void TearDownTestSuite() {
-    delete channel_;
-    channel_ = nullptr;
-    if (server_ != nullptr) {
-      EXPECT_EQ(server_->Stop(), 0) << server_->Log();
-    }
-    delete server_;
-    server_ = nullptr;
-  }
   void SetUp() override {
-    ASSERT_NE(server_, nullptr);
-    stub_ = v1::GraspPlanner::NewStub(*channel_);
+    SharedServerTest::SetUp();
+    if (HasFatalFailure()) return;
+    stub_ = v1::GraspPlanner::NewStub(
+        grpc::CreateChannel(server().address(), grpc::InsecureChannelCredentials()));
   }
 
   // The status of a streaming plan, and how many candidates came before it.
@@ -197,13 +183,8 @@ class BadInputFixture : public ::testing::Test {
     return stub_->Plan(&context, request, &response);
   }
 
-  static testing::ServerProcess* server_;
-  static std::shared_ptr<grpc::Channel>* channel_;
   std::unique_ptr<v1::GraspPlanner::Stub> stub_;
 };
-
-testing::ServerProcess* BadInputFixture::server_ = nullptr;
-std::shared_ptr<grpc::Channel>* BadInputFixture::channel_ = nullptr;
 
 class ServerBadInputTest : public BadInputFixture, public ::testing::WithParamInterface<BadPlan> {};
 
@@ -221,7 +202,7 @@ TEST_P(ServerBadInputTest, IsRefusedByNameAndTheNextGoodRequestWorks) {
   EXPECT_THAT(streamed.error_message(), HasSubstr(bad.message));
   EXPECT_EQ(unary.error_code(), bad.code) << unary.error_message();
   EXPECT_THAT(unary.error_message(), HasSubstr(bad.message));
-  EXPECT_TRUE(good.ok()) << good.error_message() << "\n" << server_->Log();
+  EXPECT_TRUE(good.ok()) << good.error_message() << "\n" << server().Log();
   EXPECT_EQ(candidates, 1);
 }
 

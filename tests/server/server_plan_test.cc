@@ -63,29 +63,19 @@ double WaitForMetric(const testing::ServerProcess& server, const std::string& me
   return current;
 }
 
-class ServerPlanTest : public ::testing::Test {
+// One server for the suite; a client (one channel) per test.
+class ServerPlanTest : public testing::SharedServerTest {
  protected:
-  static void SetUpTestSuite() {
-    auto started = testing::ServerProcess::Start();
-    ASSERT_THAT(started, IsOk());
-    server_ = started->release();
-    client_ = client::GraspClient::Create({.target = server_->address()})->release();
+  void SetUp() override {
+    SharedServerTest::SetUp();
+    if (HasFatalFailure()) return;
+    auto created = client::GraspClient::Create({.target = server().address()});
+    ASSERT_THAT(created, IsOk());
+    client_ = *std::move(created);
   }
-  static void TearDownTestSuite() {
-    delete client_;
-    if (server_ != nullptr) {
-      EXPECT_EQ(server_->Stop(), 0) << server_->Log();
-    }
-    delete server_;
-  }
-  void SetUp() override { ASSERT_NE(server_, nullptr); }
 
-  static testing::ServerProcess* server_;
-  static client::GraspClient* client_;
+  std::unique_ptr<client::GraspClient> client_;
 };
-
-testing::ServerProcess* ServerPlanTest::server_ = nullptr;
-client::GraspClient* ServerPlanTest::client_ = nullptr;
 
 TEST_F(ServerPlanTest, StreamsGraspsThroughTheClient) {
   std::vector<GraspCandidate> streamed;
@@ -164,31 +154,40 @@ TEST_F(ServerPlanTest, UnaryPlanReturnsTheStreamedGraspsRanked) {
   EXPECT_EQ(unary->ranking, streamed->ranking);
 }
 
+// The planner checks the cancel flag between ISF batches (4 runs, a few ms): the server's own
+// clock, from OnCancel to the planner's return, must stay within a batch or so. 0.5 s leaves room
+// for a loaded 2-core CI machine and the sanitizer builds, and still fails a planner that ignores
+// the flag (this plan would run for its 30 s budget).
+constexpr double kCancelStopLimitS = 0.5;
+
 TEST_F(ServerPlanTest, CancelMidStreamStopsTheIsfWork) {
-  const auto before = server_->ScrapeMetrics();
+  const auto before = server().ScrapeMetrics();
   ASSERT_THAT(before, IsOk());
-  const double cancelled_before =
-      testing::MetricValue(*before, "fitgrasp_plans_total", {{"stop_reason", "cancelled"}});
+  const double stops_before = testing::MetricValue(*before, "fitgrasp_cancel_stop_seconds_count");
+  const double stop_s_before = testing::MetricValue(*before, "fitgrasp_cancel_stop_seconds_sum");
   const auto stream = client_->StartPlanGrasps(LongRequest(30.0));
 
   ASSERT_TRUE(stream->Next().has_value());
-  const Clock::time_point cancelled_at = Clock::now();
   stream->Cancel();
   const auto reply = stream->Finish();
 
   EXPECT_THAT(reply, StatusIs(absl::StatusCode::kCancelled));
-  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_plans_total", {{"stop_reason", "cancelled"}},
-                          cancelled_before + 1, 20.0),
-            cancelled_before + 1)
-      << server_->Log();
-  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_rpcs_in_flight", {}, 0.0, 20.0), 0.0);
-  const double stop_s = std::chrono::duration<double>(Clock::now() - cancelled_at).count();
-  EXPECT_LT(stop_s, 5.0) << "the planner kept running after the cancel";
-  EXPECT_THAT(server_->Log(), HasSubstr("stop cancelled"));
+  ASSERT_EQ(
+      WaitForMetric(server(), "fitgrasp_cancel_stop_seconds_count", {}, stops_before + 1, 20.0),
+      stops_before + 1)
+      << server().Log();
+  const auto after = server().ScrapeMetrics();
+  ASSERT_THAT(after, IsOk());
+  const double stop_s =
+      testing::MetricValue(*after, "fitgrasp_cancel_stop_seconds_sum") - stop_s_before;
+  RecordProperty("cancel_stop_us", static_cast<int>(stop_s * 1e6));
+  EXPECT_LT(stop_s, kCancelStopLimitS) << "the planner ran on " << stop_s << " s after the cancel";
+  EXPECT_EQ(WaitForMetric(server(), "fitgrasp_rpcs_in_flight", {}, 0.0, 20.0), 0.0);
+  EXPECT_THAT(server().Log(), HasSubstr("stop cancelled"));
 }
 
 TEST_F(ServerPlanTest, DeadlineEndsTheStreamAndThePlan) {
-  const auto before = server_->ScrapeMetrics();
+  const auto before = server().ScrapeMetrics();
   ASSERT_THAT(before, IsOk());
   const double expired_before = testing::MetricValue(
       *before, "fitgrasp_rpcs_total", {{"method", "PlanGrasps"}, {"code", "DEADLINE_EXCEEDED"}});
@@ -198,18 +197,18 @@ TEST_F(ServerPlanTest, DeadlineEndsTheStreamAndThePlan) {
 
   EXPECT_THAT(reply, StatusIs(absl::StatusCode::kDeadlineExceeded));
   EXPECT_LT(std::chrono::duration<double>(Clock::now() - start).count(), 5.0);
-  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_rpcs_total",
+  EXPECT_EQ(WaitForMetric(server(), "fitgrasp_rpcs_total",
                           {{"method", "PlanGrasps"}, {"code", "DEADLINE_EXCEEDED"}},
                           expired_before + 1, 20.0),
             expired_before + 1)
-      << server_->Log();
-  EXPECT_EQ(WaitForMetric(*server_, "fitgrasp_rpcs_in_flight", {}, 0.0, 20.0), 0.0);
+      << server().Log();
+  EXPECT_EQ(WaitForMetric(server(), "fitgrasp_rpcs_in_flight", {}, 0.0, 20.0), 0.0);
 }
 
 TEST_F(ServerPlanTest, MetricsCountPlansAndFirstCandidates) {
   ASSERT_THAT(client_->PlanGrasps(ShaftRequest(5), {}), IsOk());
 
-  const auto text = server_->ScrapeMetrics();
+  const auto text = server().ScrapeMetrics();
 
   ASSERT_THAT(text, IsOk());
   EXPECT_GE(testing::MetricValue(*text, "fitgrasp_rpcs_total",

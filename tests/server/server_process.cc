@@ -191,6 +191,24 @@ int ServerProcess::Stop(double timeout_s) {
   return code;
 }
 
+ServerProcess* SharedServerTest::server_ = nullptr;
+
+void SharedServerTest::SetUpTestSuite() {
+  auto started = ServerProcess::Start();
+  ASSERT_TRUE(started.ok()) << started.status();
+  server_ = started->release();
+}
+
+void SharedServerTest::TearDownTestSuite() {
+  if (server_ != nullptr) {
+    EXPECT_EQ(server_->Stop(), 0) << server_->Log();
+  }
+  delete server_;
+  server_ = nullptr;
+}
+
+void SharedServerTest::SetUp() { ASSERT_NE(server_, nullptr) << "fitgrasp-server did not start"; }
+
 std::string ServerProcess::Log() const { return ReadAll(folder_ + "/server.log"); }
 
 absl::StatusOr<std::string> ServerProcess::ScrapeMetrics() const {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include <gtest/gtest.h>
 
 #include "core/geometry/point_cloud.h"
 
@@ -66,6 +67,24 @@ class ServerProcess {
   int port_ = 0;
   int metrics_port_ = 0;
   bool stopped_ = false;
+};
+
+/// A fixture with one fitgrasp-server (TestServerConfig defaults) for the whole test suite:
+/// started in SetUpTestSuite, stopped in TearDownTestSuite, where a drain that does not exit 0
+/// fails the suite with the server's log. SetUp fails each test of a suite whose server did not
+/// start. Derive a suite's fixture from it; an overriding SetUp calls SharedServerTest::SetUp()
+/// first and returns if HasFatalFailure(). Suites run one after another, each with its own server.
+class SharedServerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite();
+  static void TearDownTestSuite();
+  void SetUp() override;
+
+  /// The suite's server; valid in a test (after SetUp).
+  static ServerProcess& server() { return *server_; }
+
+ private:
+  static ServerProcess* server_;
 };
 
 /// The sum of the samples of metric `name` whose labels include all of `labels` (0 if none).
