@@ -15,7 +15,7 @@ fitgrasp_add_library(fitgrasp_geometry
     triangle_mesh.cc
     voxel_filter.cc
   PUBLIC_DEPS Eigen3::Eigen absl::status absl::statusor absl::strings
-  PRIVATE_DEPS ${PCL_LIBRARIES} nanoflann::nanoflann)
+  PRIVATE_DEPS ${PCL_LIBRARIES} nanoflann::nanoflann absl::flat_hash_map)
 target_include_directories(fitgrasp_geometry SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(fitgrasp_geometry PRIVATE ${PCL_DEFINITIONS})
 target_precompile_headers(fitgrasp_geometry PRIVATE
