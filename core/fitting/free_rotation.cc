@@ -1,5 +1,6 @@
 #include "core/fitting/free_rotation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -61,15 +62,17 @@ absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const S
   turn.translation() = free->point - turn.linear() * free->point;
   // About a truly free axis the turn keeps the fit: score the turned pose as it is, and polish
   // with level-0 ISF only if the error grew.
+  const double max_error =
+      std::max(options.max_error_growth * fit.fit_error, fit.fit_error + options.error_slack);
   absl::StatusOr<IsfResult> aligned = EvaluateFit(gripper, scene, turn * fit.X_CG, fit.width, isf);
-  if (!aligned->ok() || aligned->fit_error > options.max_error_growth * fit.fit_error + 1e-12) {
+  if (!aligned->ok() || aligned->fit_error > max_error) {
     IsfOptions polish = isf;
     polish.levels = 1;
     polish.max_iterations = options.polish_iterations;
     aligned = RunIsf(gripper, scene, turn * fit.X_CG, fit.width, polish);
     if (!aligned.ok()) return aligned.status();
   }
-  if (!aligned->ok() || aligned->fit_error > options.max_error_growth * fit.fit_error + 1e-12) {
+  if (!aligned->ok() || aligned->fit_error > max_error) {
     return fit;
   }
   aligned->total_iterations += fit.total_iterations;

@@ -29,8 +29,11 @@ struct FreeRotationOptions {
   /// What counts as free (see FindFreeRotation). Sensor noise stiffens a free rotation: a
   /// 20 mm shaft in the 20 mm groove measured 0.06–0.13 on a simulated stereo cloud.
   double max_ratio = 0.15;
-  /// Accept the aligned fit only if its fit error is at most this factor of the original's.
+  /// Accept the aligned fit only if its fit error is at most this factor of the original's, or
+  /// at most error_slack (m²) above it: a near-perfect fit (1e-8 m² on a clean cylinder) may
+  /// grow by more than the factor and still be near-perfect (the planner's score halves at 1e-6).
   double max_error_growth = 1.5;
+  double error_slack = 1e-7;
   int polish_iterations = 40;  ///< Level-0 ISF iterations after the turn.
 };
 

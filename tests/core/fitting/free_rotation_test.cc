@@ -1,5 +1,6 @@
 #include "core/fitting/free_rotation.h"
 
+#include <algorithm>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -76,7 +77,10 @@ TEST(FreeRotationTest, AlignmentTurnsATiltedCylinderFitUpright) {
 
   ASSERT_TRUE(aligned.ok()) << aligned.status();
   EXPECT_GT(aligned->X_CG.linear().col(2).z(), std::cos(2.0 * M_PI / 180.0));
-  EXPECT_LE(aligned->fit_error, 1.5 * tilted->fit_error);
+  // Still near-perfect: within the growth factor or the slack (here 9e-9 → 1.6e-8 m²).
+  const FreeRotationOptions o;
+  EXPECT_LE(aligned->fit_error,
+            std::max(o.max_error_growth * tilted->fit_error, tilted->fit_error + o.error_slack));
   EXPECT_NEAR(aligned->width, tilted->width, 1e-4);
 }
 
