@@ -239,7 +239,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
 
   FITGRASP_ASSIGN_OR_RETURN(
       const PlanningScene scene,
-      PlanningScene::Build(request.cloud, request.roi_C, request.bin, o.scene));
+      PlanningScene::Build(request.cloud, request.roi_C, request.bin, o.scene, pool_));
   if (cancelled()) return absl::CancelledError("plan cancelled while preparing the scene");
   if (o.approach_from_support) {
     if (request.bin) {

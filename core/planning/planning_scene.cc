@@ -88,7 +88,8 @@ absl::Status Validate(const ScenePreparationOptions& o) {
 absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                                                    const std::optional<AlignedBox>& roi_C,
                                                    const std::optional<BinModel>& bin,
-                                                   const ScenePreparationOptions& options) {
+                                                   const ScenePreparationOptions& options,
+                                                   ThreadPool* pool) {
   const auto t0 = Clock::now();
   FITGRASP_RETURN_IF_ERROR(Validate(options));
   FITGRASP_RETURN_IF_ERROR(ValidateSceneCloud(cloud_C, options.limits));
@@ -183,7 +184,6 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
       cloud.height = 1;
     }
   }
-  times.region_ms = lap();
   // What ISF fits: the whole cloud or the bin's contents, without the floor band.
   const bool contents_only = bin && options.fit_bin_contents_only;
   const Eigen::Vector3d sensor = cloud.sensor_origin.value_or(Eigen::Vector3d::Zero());
@@ -208,19 +208,36 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
     // A scene that is all floor keeps it: seeds there then fail honestly.
     if (keep.size() >= 4) surface = SelectPoints(cloud, keep);
   }
-  FITGRASP_ASSIGN_OR_RETURN(
-      ScenePyramid pyramid,
-      ScenePyramid::Build(surface.size() > 0 ? surface : cloud, options.pyramid));
-  times.index_ms = lap();
-  Eigen::Matrix3Xd obstacles = cloud.points;
-  if (bin) {
-    const Eigen::Matrix3Xd walls = SampleBinSurfaces(*bin, options.bin_sample_spacing);
-    obstacles.conservativeResize(3, cloud.size() + walls.cols());
-    obstacles.rightCols(walls.cols()) = walls;
+  times.region_ms = lap();
+  // The ISF pyramid and the collision grid are independent: built side by side on the pool.
+  const PointCloud& fitted = surface.size() > 0 ? surface : cloud;
+  absl::StatusOr<ScenePyramid> pyramid = absl::InternalError("scene pyramid not built");
+  std::optional<SceneCollisionChecker> checker;
+  auto build = [&](int task) {
+    const auto start = Clock::now();
+    if (task == 0) {
+      pyramid = ScenePyramid::Build(fitted, options.pyramid);
+      times.index_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+      return;
+    }
+    Eigen::Matrix3Xd obstacles = cloud.points;
+    if (bin) {
+      const Eigen::Matrix3Xd walls = SampleBinSurfaces(*bin, options.bin_sample_spacing);
+      obstacles.conservativeResize(3, cloud.size() + walls.cols());
+      obstacles.rightCols(walls.cols()) = walls;
+    }
+    checker.emplace(obstacles, options.obstacle_cell);
+    times.obstacles_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  };
+  if (pool != nullptr) {
+    pool->ParallelFor(2, build);
+  } else {
+    build(0);
+    build(1);
   }
-  PlanningScene scene(std::move(cloud), std::move(region), std::move(pyramid),
-                      SceneCollisionChecker(obstacles, options.obstacle_cell));
-  times.obstacles_ms = lap();
+  if (!pyramid.ok()) return pyramid.status();
+  PlanningScene scene(std::move(cloud), std::move(region), *std::move(pyramid),
+                      *std::move(checker));
   scene.roi_ = roi_C;
   scene.bin_ = bin;
   scene.bin_wall_margin_ = options.bin_wall_margin;

@@ -4,6 +4,7 @@
 
 #include "absl/status/statusor.h"
 
+#include "core/common/thread_pool.h"
 #include "core/fitting/scene_pyramid.h"
 #include "core/geometry/cloud_validation.h"
 #include "core/geometry/normal_estimation.h"
@@ -64,8 +65,11 @@ struct ScenePreparationOptions {
 struct ScenePreparationTimes {
   double thin_ms = 0.0;
   double normals_ms = 0.0;
-  double region_ms = 0.0;  ///< ROI / bin crop, support-plane removal and side completion.
-  double index_ms = 0.0;   ///< ISF surface selection and pyramid (k-d trees).
+  /// ROI / bin crop, support-plane removal, side completion and the ISF surface's selection.
+  double region_ms = 0.0;
+  /// The ISF pyramid (k-d trees) and the collision grid; built side by side with a pool, so
+  /// they may overlap in time.
+  double index_ms = 0.0;
   double obstacles_ms = 0.0;
   double total_ms = 0.0;
 };
@@ -81,11 +85,14 @@ class PlanningScene {
   /// Validates the cloud (finite, sane extents: millimetre clouds are refused with a hint),
   /// thins it, estimates normals if missing (oriented toward the sensor origin, default the frame
   /// origin), crops the region, indexes everything. Errors: kInvalidArgument naming the problem
-  /// (empty cloud, NaN, bad ROI, ROI with no point, bad bin).
+  /// (empty cloud, NaN, bad ROI, ROI with no point, bad bin). With `pool` (not owned; the
+  /// caller must not be one of its workers) the ISF pyramid and the collision grid are built at
+  /// the same time.
   static absl::StatusOr<PlanningScene> Build(const PointCloud& cloud_C,
                                              const std::optional<AlignedBox>& roi_C,
                                              const std::optional<BinModel>& bin,
-                                             const ScenePreparationOptions& options = {});
+                                             const ScenePreparationOptions& options = {},
+                                             ThreadPool* pool = nullptr);
 
   const PointCloud& cloud() const { return cloud_; }
   const PointCloud& region() const { return region_; }
