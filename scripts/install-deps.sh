@@ -10,9 +10,10 @@ PACKAGES=(
   # RPC
   libgrpc++-dev protobuf-compiler-grpc libprotobuf-dev protobuf-compiler grpc-proto libssl-dev
   # geometry, collision, vision, logging, config
-  # (mpi-default-dev: CMakeLists.txt calls find_package(MPI) for PCL's VTK; do not rely on
-  # libpcl-dev pulling it in)
-  libeigen3-dev libnanoflann-dev libpcl-dev mpi-default-dev libfcl-dev liboctomap-dev libopencv-dev
+  # (mpi-default-dev: CMakeLists.txt calls find_package(MPI) for PCL's VTK; libqhull-dev:
+  # core/evaluation calls find_package(Qhull); do not rely on libpcl-dev pulling them in)
+  libeigen3-dev libnanoflann-dev libpcl-dev mpi-default-dev libqhull-dev libfcl-dev liboctomap-dev
+  libopencv-dev
   libspdlog-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libabsl-dev
   prometheus-cpp-dev
   # tests and benchmarks
