@@ -6,6 +6,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <variant>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
@@ -16,6 +17,12 @@
 
 namespace fitgrasp::server {
 namespace {
+
+// One config key and where its value goes.
+struct Field {
+  const char* key;
+  std::variant<int*, int64_t*, uint64_t*, double*, std::string*> target;
+};
 
 // Reads typed values from a YAML mapping with errors "source:line: key 'a.b': ...".
 class ConfigReader {
@@ -29,12 +36,11 @@ class ConfigReader {
                                                    ": key '", key, "': ", what));
   }
 
-  // Fails on keys of `map` that are not in `known`.
+  // Fails on keys of `map` that are not in `names`.
   absl::Status CheckKeys(const YAML::Node& map, const std::string& prefix,
-                         std::initializer_list<const char*> known) const {
+                         const std::set<std::string>& names) const {
     if (!map.IsMap())
       return Error(map, prefix.empty() ? "(top level)" : prefix, "expected a mapping");
-    const std::set<std::string> names(known.begin(), known.end());
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>();
       if (names.count(key) == 0) {
@@ -60,13 +66,20 @@ class ConfigReader {
     return absl::OkStatus();
   }
 
-  // A sub-mapping (an empty node when absent).
-  absl::StatusOr<YAML::Node> Section(const YAML::Node& map, const char* key,
-                                     std::initializer_list<const char*> known) const {
-    const YAML::Node node = map[key];
-    if (!node.IsDefined() || node.IsNull()) return YAML::Node(YAML::NodeType::Map);
-    FITGRASP_RETURN_IF_ERROR(CheckKeys(node, key, known));
-    return node;
+  // Reads the keys `fields` names from the sub-mapping `section` of `map` (absent: nothing is
+  // read); any other key there is an error that lists the known ones.
+  absl::Status ReadSection(const YAML::Node& map, const char* section,
+                           std::initializer_list<Field> fields) const {
+    const YAML::Node node = map[section];
+    if (!node.IsDefined() || node.IsNull()) return absl::OkStatus();
+    std::set<std::string> names;
+    for (const Field& f : fields) names.insert(f.key);
+    FITGRASP_RETURN_IF_ERROR(CheckKeys(node, section, names));
+    for (const Field& f : fields) {
+      FITGRASP_RETURN_IF_ERROR(
+          std::visit([&](auto* value) { return Read(node, f.key, section, value); }, f.target));
+    }
+    return absl::OkStatus();
   }
 
  private:
@@ -179,65 +192,42 @@ absl::StatusOr<ServerConfig> ParseServerConfig(const std::string& yaml_text,
                     {"listen", "metrics", "pool", "limits", "planner", "grippers", "detector",
                      "keepalive", "drain", "logging"}));
     FITGRASP_RETURN_IF_ERROR(r.Read(root, "listen", "", &c.listen));
-    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node metrics, r.Section(root, "metrics", {"listen"}));
-    FITGRASP_RETURN_IF_ERROR(r.Read(metrics, "listen", "metrics", &c.metrics_listen));
-    FITGRASP_ASSIGN_OR_RETURN(
-        const YAML::Node pool,
-        r.Section(root, "pool", {"concurrent_plans", "queue_depth", "isf_threads"}));
-    FITGRASP_RETURN_IF_ERROR(r.Read(pool, "concurrent_plans", "pool", &c.pool.concurrent_plans));
-    FITGRASP_RETURN_IF_ERROR(r.Read(pool, "queue_depth", "pool", &c.pool.queue_depth));
-    FITGRASP_RETURN_IF_ERROR(r.Read(pool, "isf_threads", "pool", &c.pool.isf_threads));
-    FITGRASP_ASSIGN_OR_RETURN(
-        const YAML::Node limits,
-        r.Section(root, "limits",
-                  {"max_cloud_points", "max_receive_message_bytes", "max_grasps", "max_isf_runs",
-                   "max_time_budget_s", "max_registered_grippers"}));
     LimitOptions& l = c.limits;
-    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_cloud_points", "limits", &l.max_cloud_points));
-    FITGRASP_RETURN_IF_ERROR(
-        r.Read(limits, "max_receive_message_bytes", "limits", &l.max_receive_message_bytes));
-    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_grasps", "limits", &l.max_grasps));
-    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_isf_runs", "limits", &l.max_isf_runs));
-    FITGRASP_RETURN_IF_ERROR(r.Read(limits, "max_time_budget_s", "limits", &l.max_time_budget_s));
-    FITGRASP_RETURN_IF_ERROR(
-        r.Read(limits, "max_registered_grippers", "limits", &l.max_registered_grippers));
-    FITGRASP_ASSIGN_OR_RETURN(
-        const YAML::Node planner,
-        r.Section(root, "planner",
-                  {"max_grasps", "max_isf_runs", "time_budget_s", "seed", "explorer"}));
-    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "max_grasps", "planner", &c.planner.max_grasps));
-    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "max_isf_runs", "planner", &c.planner.max_isf_runs));
-    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "time_budget_s", "planner", &c.planner.time_budget_s));
-    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "seed", "planner", &c.planner.seed));
-    FITGRASP_RETURN_IF_ERROR(r.Read(planner, "explorer", "planner", &explorer));
-    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node grippers,
-                              r.Section(root, "grippers", {"folder", "default"}));
-    FITGRASP_RETURN_IF_ERROR(r.Read(grippers, "folder", "grippers", &c.gripper_folder));
-    FITGRASP_RETURN_IF_ERROR(r.Read(grippers, "default", "grippers", &c.default_gripper));
-    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node detector, r.Section(root, "detector", {"model"}));
-    FITGRASP_RETURN_IF_ERROR(r.Read(detector, "model", "detector", &c.detector_model));
-    FITGRASP_ASSIGN_OR_RETURN(
-        const YAML::Node keepalive,
-        r.Section(root, "keepalive",
-                  {"time_ms", "timeout_ms", "min_client_ping_interval_ms", "max_ping_strikes",
-                   "max_connection_age_ms", "max_connection_age_grace_ms"}));
     KeepaliveOptions& k = c.keepalive;
-    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "time_ms", "keepalive", &k.time_ms));
-    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "timeout_ms", "keepalive", &k.timeout_ms));
-    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "min_client_ping_interval_ms", "keepalive",
-                                    &k.min_client_ping_interval_ms));
+    FITGRASP_RETURN_IF_ERROR(r.ReadSection(root, "metrics", {{"listen", &c.metrics_listen}}));
+    FITGRASP_RETURN_IF_ERROR(r.ReadSection(root, "pool",
+                                           {{"concurrent_plans", &c.pool.concurrent_plans},
+                                            {"queue_depth", &c.pool.queue_depth},
+                                            {"isf_threads", &c.pool.isf_threads}}));
     FITGRASP_RETURN_IF_ERROR(
-        r.Read(keepalive, "max_ping_strikes", "keepalive", &k.max_ping_strikes));
+        r.ReadSection(root, "limits",
+                      {{"max_cloud_points", &l.max_cloud_points},
+                       {"max_receive_message_bytes", &l.max_receive_message_bytes},
+                       {"max_grasps", &l.max_grasps},
+                       {"max_isf_runs", &l.max_isf_runs},
+                       {"max_time_budget_s", &l.max_time_budget_s},
+                       {"max_registered_grippers", &l.max_registered_grippers}}));
+    FITGRASP_RETURN_IF_ERROR(r.ReadSection(root, "planner",
+                                           {{"max_grasps", &c.planner.max_grasps},
+                                            {"max_isf_runs", &c.planner.max_isf_runs},
+                                            {"time_budget_s", &c.planner.time_budget_s},
+                                            {"seed", &c.planner.seed},
+                                            {"explorer", &explorer}}));
+    FITGRASP_RETURN_IF_ERROR(r.ReadSection(
+        root, "grippers", {{"folder", &c.gripper_folder}, {"default", &c.default_gripper}}));
+    FITGRASP_RETURN_IF_ERROR(r.ReadSection(root, "detector", {{"model", &c.detector_model}}));
     FITGRASP_RETURN_IF_ERROR(
-        r.Read(keepalive, "max_connection_age_ms", "keepalive", &k.max_connection_age_ms));
-    FITGRASP_RETURN_IF_ERROR(r.Read(keepalive, "max_connection_age_grace_ms", "keepalive",
-                                    &k.max_connection_age_grace_ms));
-    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node drain,
-                              r.Section(root, "drain", {"health_grace_s", "timeout_s"}));
-    FITGRASP_RETURN_IF_ERROR(r.Read(drain, "health_grace_s", "drain", &c.drain.health_grace_s));
-    FITGRASP_RETURN_IF_ERROR(r.Read(drain, "timeout_s", "drain", &c.drain.timeout_s));
-    FITGRASP_ASSIGN_OR_RETURN(const YAML::Node logging, r.Section(root, "logging", {"level"}));
-    FITGRASP_RETURN_IF_ERROR(r.Read(logging, "level", "logging", &c.log_level));
+        r.ReadSection(root, "keepalive",
+                      {{"time_ms", &k.time_ms},
+                       {"timeout_ms", &k.timeout_ms},
+                       {"min_client_ping_interval_ms", &k.min_client_ping_interval_ms},
+                       {"max_ping_strikes", &k.max_ping_strikes},
+                       {"max_connection_age_ms", &k.max_connection_age_ms},
+                       {"max_connection_age_grace_ms", &k.max_connection_age_grace_ms}}));
+    FITGRASP_RETURN_IF_ERROR(r.ReadSection(
+        root, "drain",
+        {{"health_grace_s", &c.drain.health_grace_s}, {"timeout_s", &c.drain.timeout_s}}));
+    FITGRASP_RETURN_IF_ERROR(r.ReadSection(root, "logging", {{"level", &c.log_level}}));
   } catch (const YAML::Exception& e) {
     return absl::InvalidArgumentError(absl::StrCat(source, ":", e.mark.line + 1, ": ", e.msg));
   }
