@@ -29,7 +29,6 @@ absl::Status BaselineExplorer::Start(const PlanningScene& scene, double start_wi
   std::erase_if(members_, [](const std::vector<int>& m) { return m.empty(); });
   region_ = &region;
   floor_ = scene.support_plane();
-  sensor_C_ = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
   fingertip_extent_ = fingertip_extent;
   for (Eigen::Index c = 0; c < km.centers.cols(); ++c) {
     if (km.sizes[static_cast<size_t>(c)] == 0) continue;
@@ -62,8 +61,7 @@ absl::Status BaselineExplorer::Start(const PlanningScene& scene, double start_wi
 double BaselineExplorer::DepthAt(const Eigen::Vector3d& p_C) const {
   if (!floor_) return options_.pose.depth;
   // Height above the floor, measured toward the sensor.
-  const double side = floor_->normal.dot(sensor_C_) + floor_->offset >= 0.0 ? 1.0 : -1.0;
-  const double h = side * (floor_->normal.dot(p_C) + floor_->offset);
+  const double h = floor_->normal.dot(p_C) + floor_->offset;  // Oriented toward the sensor.
   if (h <= 0.0) return options_.pose.depth;
   return std::min(h - std::max(0.5 * h, fingertip_extent_ + options_.pose.floor_clearance),
                   options_.pose.max_floor_depth);

@@ -50,7 +50,6 @@ class BaselineExplorer final : public Explorer {
   std::vector<std::vector<int>> members_;  // Region point indices per anchor's cluster.
   const PointCloud* region_ = nullptr;     // The scene's seed region (outlives the request).
   std::optional<PlaneFit> floor_;
-  Eigen::Vector3d sensor_C_ = Eigen::Vector3d::Zero();
   double fingertip_extent_ = 0.0;
   std::vector<int> pulls_;
   std::vector<int> pending_;

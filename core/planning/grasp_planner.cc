@@ -42,16 +42,14 @@ double Regret(double fit_term, bool collision, bool unreachable) {
 // Height of the finger bodies' lowest vertex above the support plane (measured toward the sensor).
 double LowestFingertipHeight(const GripperModel& gripper, const PlanningScene& scene,
                              const Eigen::Isometry3d& X_CG, double width) {
-  const PlaneFit& floor = *scene.support_plane();
-  const Eigen::Vector3d sensor = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
-  const double side = floor.normal.dot(sensor) + floor.offset >= 0.0 ? 1.0 : -1.0;
+  const PlaneFit& floor = *scene.support_plane();  // Oriented toward the sensor.
   double lowest = std::numeric_limits<double>::infinity();
   for (int f = 0; f < 2; ++f) {
     const Eigen::Isometry3d X = X_CG * gripper.FingerOffset(f, width);
     const TriangleMesh& body = gripper.spec().fingers[static_cast<size_t>(f)].body;
     for (int v = 0; v < body.num_vertices(); ++v) {
       const Eigen::Vector3d p = X * Eigen::Vector3d(body.vertices.col(v));
-      lowest = std::min(lowest, side * (floor.normal.dot(p) + floor.offset));
+      lowest = std::min(lowest, floor.normal.dot(p) + floor.offset);
     }
   }
   return lowest;
@@ -63,10 +61,7 @@ absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const Pl
   const double deficit =
       o.floor_clearance - LowestFingertipHeight(gripper, scene, fit.X_CG, fit.width);
   if (deficit <= 0.0) return fit;
-  const PlaneFit& floor = *scene.support_plane();
-  const Eigen::Vector3d sensor = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
-  const Eigen::Vector3d up =
-      (floor.normal.dot(sensor) + floor.offset >= 0.0 ? 1.0 : -1.0) * floor.normal;
+  const Eigen::Vector3d& up = scene.support_plane()->normal;  // Toward the sensor.
   const Eigen::Vector3d z = fit.X_CG.linear().col(2);
   const double rise = -z.dot(up);  // Height gained per metre backed off along −z_G.
   if (rise < 0.2 || deficit / rise > o.max_floor_lift) return fit;
@@ -245,10 +240,8 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
     if (request.bin) {
       o.explorer.pose.approach_axis_C = -request.bin->X_CB.linear().col(2);
     } else if (const auto& floor = scene.support_plane()) {
-      // Into the table: the plane normal turned away from the sensor.
-      const Eigen::Vector3d sensor = scene.cloud().sensor_origin.value_or(Eigen::Vector3d::Zero());
-      const bool toward_sensor = floor->normal.dot(sensor) + floor->offset >= 0.0;
-      o.explorer.pose.approach_axis_C = toward_sensor ? -floor->normal : floor->normal;
+      // Into the table (its normal points toward the sensor).
+      o.explorer.pose.approach_axis_C = -floor->normal;
     }
   }
   BaselineExplorer baseline(o.explorer);

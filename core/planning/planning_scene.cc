@@ -15,8 +15,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Inside the bin's inner volume: `wall_margin` from the walls and above the floor, up to
-// `height_margin` above the rim.
 // At least wall_margin inside the inner walls, floor_margin above the floor (negative: below it)
 // and at most height_margin above the rim.
 // X_BC = bin.X_CB⁻¹, computed once by the caller (inverting it per point cost 14 % of scene
@@ -35,17 +33,16 @@ constexpr double kFloorDepthTolerance = 0.005;
 // The floor band left out of the ISF surface: max(isf_floor_band, isf_floor_band_sigmas · σ̂),
 // at most kFloorDepthTolerance, where σ̂ = 1.4826 · MAD of the signed distances of the points
 // within kFloorDepthTolerance of the plane (floor noise; parts touching the floor are few of them).
-// Distances are measured toward the sensor.
-// Without a bin model the plane is only a support (a table) when next to nothing lies behind
-// it: the dominant plane of a scene may also be a large face of a part.
+// `plane` is oriented toward the sensor. Without a bin model the plane is only a support (a table)
+// when next to nothing lies behind it: the dominant plane of a scene may also be a large face of a
+// part.
 double FloorBand(const PointCloud& cloud, const PlaneFit& plane, bool is_bin_floor,
-                 const Eigen::Vector3d& sensor, const ScenePreparationOptions& o) {
+                 const ScenePreparationOptions& o) {
   if (!(o.isf_floor_band > 0.0)) return 0.0;
-  const double side = plane.normal.dot(sensor) + plane.offset < 0.0 ? -1.0 : 1.0;
   std::vector<double> h;
   int behind = 0;
   for (int i = 0; i < cloud.size(); ++i) {
-    const double d = side * (plane.normal.dot(cloud.points.col(i)) + plane.offset);
+    const double d = plane.normal.dot(cloud.points.col(i)) + plane.offset;
     if (std::abs(d) < kFloorDepthTolerance) h.push_back(d);
     if (d <= -kFloorDepthTolerance) ++behind;
   }
@@ -165,6 +162,12 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
       if (keep.size() >= 10) seed_region = SelectPoints(region, keep);
     }
   }
+  // Toward the sensor: heights above the floor are then plain signed distances everywhere.
+  const Eigen::Vector3d sensor = cloud.sensor_origin.value_or(Eigen::Vector3d::Zero());
+  if (plane && plane->normal.dot(sensor) + plane->offset < 0.0) {
+    plane->normal = -plane->normal;
+    plane->offset = -plane->offset;
+  }
   // Hidden vertical sides below sharp edges become part of the surface and the obstacles.
   int virtual_points = 0;
   if (plane && options.side_completion.enabled) {
@@ -186,11 +189,9 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   }
   // What ISF fits: the whole cloud or the bin's contents, without the floor band.
   const bool contents_only = bin && options.fit_bin_contents_only;
-  const Eigen::Vector3d sensor = cloud.sensor_origin.value_or(Eigen::Vector3d::Zero());
-  const double band = plane ? FloorBand(cloud, *plane, bin.has_value(), sensor, options) : 0.0;
+  const double band = plane ? FloorBand(cloud, *plane, bin.has_value(), options) : 0.0;
   PointCloud surface;
   if (contents_only || band > 0.0) {
-    const double side = plane && plane->normal.dot(sensor) + plane->offset < 0.0 ? -1.0 : 1.0;
     std::vector<int> keep;
     keep.reserve(static_cast<size_t>(cloud.size()));
     for (int i = 0; i < cloud.size(); ++i) {
@@ -200,7 +201,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
         continue;
       }
       if (band > 0.0) {  // Within the band above the floor or the noise just below it.
-        const double h = side * (plane->normal.dot(p) + plane->offset);
+        const double h = plane->normal.dot(p) + plane->offset;
         if (h < band && h > -kFloorDepthTolerance) continue;
       }
       keep.push_back(i);
@@ -240,6 +241,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                       *std::move(checker));
   scene.roi_ = roi_C;
   scene.bin_ = bin;
+  scene.X_BC_ = X_BC;
   scene.bin_wall_margin_ = options.bin_wall_margin;
   scene.bin_height_margin_ = options.bin_height_margin;
   scene.seed_region_ = std::move(seed_region);
@@ -254,8 +256,8 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
 
 bool PlanningScene::InRegion(const Eigen::Vector3d& p_C) const {
   if (roi_ && !roi_->Contains(p_C)) return false;
-  return !bin_ || InsideBin(*bin_, bin_->X_CB.inverse(), bin_wall_margin_, bin_wall_margin_,
-                            bin_height_margin_, p_C);
+  return !bin_ ||
+         InsideBin(*bin_, X_BC_, bin_wall_margin_, bin_wall_margin_, bin_height_margin_, p_C);
 }
 
 }  // namespace fitgrasp

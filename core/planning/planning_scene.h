@@ -99,7 +99,8 @@ class PlanningScene {
   /// The region without the support plane (when found and excluded): where seeds are drawn.
   const PointCloud& seed_region() const { return seed_region_; }
   /// The support plane: the bin floor with a bin model, else the dominant plane (left out of
-  /// seeding) when one was found.
+  /// seeding) when one was found. Oriented toward the sensor: normal·p + offset is the height of
+  /// p above it.
   const std::optional<PlaneFit>& support_plane() const { return support_plane_; }
   const std::optional<AlignedBox>& roi() const { return roi_; }
   /// True when `p_C` may hold a seed or a grasp point: inside the ROI (if any) and inside the bin
@@ -131,6 +132,7 @@ class PlanningScene {
   int input_points_ = 0;
   int virtual_points_ = 0;
   std::optional<BinModel> bin_;
+  Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();  ///< bin_->X_CB⁻¹.
   double bin_wall_margin_ = 0.0;
   double bin_height_margin_ = 0.0;
   ScenePreparationTimes times_;
