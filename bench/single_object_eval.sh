@@ -3,6 +3,8 @@
 #   bench/single_object_eval.sh [BUILD_DIR] [OUT_DIR] [-- extra fitgrasp plan options]
 # Prints one line per part (grasps planned, grasps passing the ground-truth evaluation) and the
 # totals the issue asks for: parts with >= 10 collision-free grasps, share of grasps that pass.
+# Each part is planned and evaluated with the shipped gripper made for it (the library's
+# "gripper": grippers/default or grippers/flat_pad); GRIPPER=PATH uses one gripper for all.
 set -euo pipefail
 build="${1:-build}"
 out="${2:-/tmp/fitgrasp-single}"
@@ -14,18 +16,21 @@ plan="$build/tools/fitgrasp"
 eval="$build/tools/fitgrasp-eval"
 mkdir -p "$out"
 # PARTS="id1 id2 ..." restricts the run to those library parts.
-ids="${PARTS:-$("$sim" --list-objects --json | python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))')}"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+library="$("$sim" --list-objects --json)"
+ids="${PARTS:-$(python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))' <<< "$library")}"
 total_parts=0; parts_ok=0; total_grasps=0; total_pass=0
-printf '%-28s %7s %7s %9s\n' part planned passed plan_ms
+printf '%-28s %-9s %7s %7s %9s\n' part gripper planned passed plan_ms
 for id in $ids; do
   dir="$out/$id"
   [ -f "$dir/scene.json" ] || "$sim" --out "$dir" --ids "$id" --objects 1 --seed 11 --quiet
-  "$plan" plan --scene "$dir" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
+  gripper="${GRIPPER:-$root/grippers/$(python3 -c 'import json,sys; print(next(o["gripper"] for o in map(json.loads, sys.stdin) if o["id"] == sys.argv[1]))' "$id" <<< "$library")}"
+  "$plan" plan --scene "$dir" --gripper "$gripper" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
   planned=$(grep -c '"position"' "$dir/grasps.jsonl" || true)
   ms=$(tail -1 "$dir/grasps.jsonl" | python3 -c 'import json,sys; print(int(json.load(sys.stdin)["summary"]["plan_ms"]))')
   passed=0
   if [ "$planned" -gt 0 ]; then
-    passed=$("$eval" --scene "$dir" --grasps "$dir/grasps.jsonl" ${EVAL_GRIPPER:+--gripper "$EVAL_GRIPPER"} --json | python3 -c '
+    passed=$("$eval" --scene "$dir" --grasps "$dir/grasps.jsonl" --gripper "$gripper" --json | python3 -c '
 import json,sys
 n=0
 for line in sys.stdin:
@@ -33,7 +38,7 @@ for line in sys.stdin:
     if "summary" not in o and o.get("success"): n+=1
 print(n)')
   fi
-  printf '%-28s %7d %7d %9d\n' "$id" "$planned" "$passed" "$ms"
+  printf '%-28s %-9s %7d %7d %9d\n' "$id" "$(basename "$gripper")" "$planned" "$passed" "$ms"
   total_parts=$((total_parts+1)); total_grasps=$((total_grasps+planned)); total_pass=$((total_pass+passed))
   [ "$planned" -ge 10 ] && parts_ok=$((parts_ok+1))
 done

@@ -14,6 +14,7 @@
 #include "core/common/status_macros.h"
 #include "core/geometry/mesh_io.h"
 #include "core/gripper/gripper_yaml.h"
+#include "core/planning/planner_overrides.h"
 #include "server/sha256.h"
 
 namespace fitgrasp::server {
@@ -62,6 +63,10 @@ absl::Status Renamed(const absl::Status& status, const std::string& from, const 
 
 absl::StatusOr<std::shared_ptr<const LoadedGripper>> LoadedGripper::Create(GripperSpec spec,
                                                                            GripperInfo info) {
+  // Planner defaults with a bad name or value are refused now, not at the first plan.
+  PlannerOptions check;
+  FITGRASP_RETURN_IF_ERROR(ApplyGripperPlannerDefaults(spec, &check));
+  FITGRASP_RETURN_IF_ERROR(Validate(check));
   FITGRASP_ASSIGN_OR_RETURN(GripperModel model, GripperModel::Create(std::move(spec)));
   info.name = model.name();
   info.description = model.spec().description;

@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 
 #include "core/common/status_macros.h"
+#include "core/planning/planner_overrides.h"
 #include "proto/convert/convert.h"
 
 namespace fitgrasp::server {
@@ -53,6 +54,9 @@ absl::StatusOr<PreparedPlan> PlanRunner::Prepare(const v1::PlanRequest& request,
   base.max_grasps = defaults_.max_grasps;
   base.max_isf_runs = defaults_.max_isf_runs;
   base.time_budget_s = defaults_.time_budget_s;
+  // The gripper file's planner defaults (checked when the gripper was loaded); the request's
+  // own overrides win over them.
+  FITGRASP_RETURN_IF_ERROR(ApplyGripperPlannerDefaults(plan.gripper->model().spec(), &base));
   auto options = ApplyOverrides(base, r.overrides, r.max_grasps);
   if (!options.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("overrides: ", options.status().message()));

@@ -283,6 +283,9 @@ int RunPlan(const PlanArgs& args) {
   if (!cloud.ok()) return Fail(cloud.status());
   request.cloud = *std::move(cloud);
   request.seed = args.seed;
+  // The gripper file's planner defaults first: the command line wins over them.
+  if (absl::Status s = ApplyGripperPlannerDefaults(gripper->spec(), &request.options); !s.ok())
+    return Fail(s);
   request.options.max_grasps = args.max_grasps;
   request.options.max_isf_runs = args.max_isf_runs;
   request.options.time_budget_s = args.time_budget_s;
@@ -409,7 +412,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--cloud", plan.cloud, "Scene cloud (PCD/PLY, metres, camera frame)");
   plan_cmd->add_option("--unit-scale", plan.unit_scale, "Multiply coordinates (0.001 for mm)")
       ->capture_default_str();
-  plan_cmd->add_option("--gripper", plan.gripper, "Gripper YAML")->capture_default_str();
+  plan_cmd->add_option("--gripper", plan.gripper, "Gripper YAML, or a folder holding gripper.yaml")
+      ->capture_default_str();
   plan_cmd->add_option("--explorer", plan.explorer, "baseline (k-means + guided sampling)")
       ->capture_default_str();
   plan_cmd->add_option("--max-grasps", plan.max_grasps, "Stop after N distinct grasps")

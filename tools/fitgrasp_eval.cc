@@ -58,10 +58,11 @@ int Fail(const absl::Status& status) {
              : kExitInternal;
 }
 
-// A gripper YAML path, or the name of a bundled gripper (grippers/NAME/gripper.yaml).
+// A gripper YAML path or folder, or the name of a bundled gripper (grippers/NAME/gripper.yaml).
 absl::StatusOr<GripperModel> ResolveGripper(const std::string& gripper) {
   std::error_code ec;
-  if (std::filesystem::is_regular_file(gripper, ec)) return LoadGripper(gripper);
+  if (std::filesystem::is_regular_file(gripper, ec) || std::filesystem::is_directory(gripper, ec))
+    return LoadGripper(gripper);
   const std::string bundled = DataPath("grippers/" + gripper + "/gripper.yaml");
   if (gripper.find('/') == std::string::npos && std::filesystem::is_regular_file(bundled, ec)) {
     return LoadGripper(bundled);

@@ -61,6 +61,7 @@ int ListObjects(bool json) {
                                           {"name", p.name},
                                           {"category", p.category},
                                           {"grasp_feature", p.grasp.description},
+                                          {"gripper", p.gripper},
                                           {"grasp_width", p.grasp.width},
                                           {"grasp_point", {q.x(), q.y(), q.z()}},
                                           {"grasp_axis", {a.x(), a.y(), a.z()}}})
@@ -69,10 +70,12 @@ int ListObjects(bool json) {
     }
     return 0;
   }
-  std::printf("%-26s %-14s %-8s %s\n", "id", "category", "grasp", "name / grasp feature");
+  std::printf("%-26s %-14s %-8s %-9s %s\n", "id", "category", "grasp", "gripper",
+              "name / grasp feature");
   for (const LibraryObjectInfo& p : parts) {
-    std::printf("%-26s %-14s %5.1f mm %s / %s\n", p.id.c_str(), p.category.c_str(),
-                p.grasp.width * 1e3, p.name.c_str(), p.grasp.description.c_str());
+    std::printf("%-26s %-14s %5.1f mm %-9s %s / %s\n", p.id.c_str(), p.category.c_str(),
+                p.grasp.width * 1e3, p.gripper.c_str(), p.name.c_str(),
+                p.grasp.description.c_str());
   }
   std::printf("%zu parts in %zu categories\n", parts.size(), ListLibraryCategories().size());
   return 0;

@@ -36,6 +36,12 @@ constexpr double kTipZ = 0.0045;          // Fingertip end, 1.5 mm past the groo
 constexpr double kRootZ = -0.045;         // Where the finger meets the palm.
 constexpr double kTipChamfer = 0.004;     // 45° chamfer on the outer fingertip corner.
 constexpr int kArcSegments = 24;
+// Flat-pad design (grippers/flat_pad): a plane pad on each finger, from the fingertip up
+// kPadHeight, the inner face above it set back kPadRelief so tall parts touch the pad only.
+constexpr double kFlatTipZ = 0.006;
+constexpr double kPadHeight = 0.014;
+constexpr double kPadRelief = 0.002;
+constexpr double kFlatTipChamfer = 0.002;
 
 struct FingerGeometry {
   std::vector<Eigen::Vector2d> outline;  // (y, z), counter-clockwise.
@@ -65,6 +71,25 @@ FingerGeometry PositiveFinger() {
     g.groove.push_back(p);
     g.outline.push_back(p);
   }
+  return g;
+}
+
+// Finger on the +y side of the flat-pad design: the pad is the plane |y| = reference / 2.
+FingerGeometry PositiveFlatFinger() {
+  const double inner = 0.5 * kReferenceWidth;
+  const double back = inner + kBackThickness;
+  const double pad_top = kFlatTipZ - kPadHeight;
+  FingerGeometry g;
+  // Counter-clockwise in (y, z): root (set back), back face, chamfered tip, the pad (z falling,
+  // toward the palm), a 45° relief to the set-back inner face.
+  g.outline = {{inner + kPadRelief, kRootZ},
+               {back, kRootZ},
+               {back, kFlatTipZ - kFlatTipChamfer},
+               {back - kFlatTipChamfer, kFlatTipZ},
+               {inner, kFlatTipZ},
+               {inner, pad_top},
+               {inner + kPadRelief, pad_top - kPadRelief}};
+  g.groove = {{inner, kFlatTipZ}, {inner, pad_top}};
   return g;
 }
 
@@ -105,12 +130,16 @@ int Write(const std::filesystem::path& dir, const std::string& side, const Finge
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: %s OUT_DIR\n", argv[0]);
+  const bool flat =
+      argc == 4 && std::string(argv[1]) == "--design" && std::string(argv[2]) == "flat";
+  const bool groove = argc == 2 || (argc == 4 && std::string(argv[1]) == "--design" &&
+                                    std::string(argv[2]) == "groove");
+  if (!flat && !groove) {
+    std::fprintf(stderr, "usage: %s [--design groove|flat] OUT_DIR\n", argv[0]);
     return 2;
   }
-  const std::filesystem::path dir(argv[1]);
+  const std::filesystem::path dir(argv[argc - 1]);
   std::filesystem::create_directories(dir);
-  const FingerGeometry positive = PositiveFinger();
+  const FingerGeometry positive = flat ? PositiveFlatFinger() : PositiveFinger();
   return Write(dir, "negative", Mirror(positive)) | Write(dir, "positive", positive);
 }

@@ -54,6 +54,15 @@ struct GripperSpec {
   Eigen::Isometry3d X_GT = Eigen::Isometry3d::Identity();
   double contact_spacing = 0.0015;   ///< Contact-surface sample spacing at pyramid level 0.
   double contact_allowance = 0.001;  ///< Scene points this close to a contact face don't collide.
+  /// Planner defaults the fingertip design assumes (`planner:` in the YAML), in file order:
+  /// option names as `fitgrasp plan --list-options` prints them; a request's own settings win.
+  /// Names and values are checked where they are applied (ApplyGripperPlannerDefaults).
+  struct PlannerDefault {
+    std::string name;
+    double value = 0.0;
+    std::string where;  ///< "FILE:LINE:COLUMN" of the entry, for error messages.
+  };
+  std::vector<PlannerDefault> planner_defaults;
 };
 
 }  // namespace fitgrasp

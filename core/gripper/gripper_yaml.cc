@@ -49,6 +49,12 @@ class Reader {
     return absl::OkStatus();
   }
 
+  std::string Where(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.line < 0) return source_;
+    return absl::StrCat(source_, ":", mark.line + 1, ":", mark.column + 1);
+  }
+
   absl::StatusOr<double> Number(const YAML::Node& parent, const std::string& key,
                                 const std::string& field, std::optional<double> fallback) const {
     const YAML::Node node = parent[key];
@@ -143,7 +149,7 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
   FITGRASP_RETURN_IF_ERROR(
       r.CheckKeys(root, "",
                   {"format_version", "name", "description", "units", "frame", "width", "fingers",
-                   "palm", "wrist", "flange", "sampling", "collision"}));
+                   "palm", "wrist", "flange", "sampling", "collision", "planner"}));
   FITGRASP_ASSIGN_OR_RETURN(const double version,
                             r.Number(root, "format_version", "format_version", std::nullopt));
   if (version != kFormatVersion) {
@@ -359,6 +365,15 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
                                   spec.contact_allowance, " m"));
     }
   }
+  if (const YAML::Node planner = root["planner"]) {
+    if (!planner.IsMap()) return r.Error(planner, "planner", "expected a mapping name: number");
+    for (const auto& kv : planner) {
+      const std::string name = kv.first.as<std::string>();
+      FITGRASP_ASSIGN_OR_RETURN(const double value,
+                                r.Number(planner, name, "planner." + name, std::nullopt));
+      spec.planner_defaults.push_back({name, value, r.Where(kv.first)});
+    }
+  }
   // The contact faces must be samplable and face the grasp (GripperModel::Create samples them
   // again with its own seed; checking here ties a failure to the file, line and field).
   for (int index = 0; index < 2; ++index) {
@@ -396,15 +411,20 @@ absl::StatusOr<GripperSpec> ParseGripperYaml(const std::string& yaml_text,
   }
 }
 
-absl::StatusOr<GripperModel> LoadGripper(const std::string& yaml_path,
+absl::StatusOr<GripperModel> LoadGripper(const std::string& path,
                                          const GripperModelOptions& options) {
+  // A gripper folder stands for the gripper.yaml in it.
+  std::error_code ec;
+  const std::string yaml_path = std::filesystem::is_directory(path, ec)
+                                    ? (std::filesystem::path(path) / "gripper.yaml").string()
+                                    : path;
   std::ifstream in(yaml_path);
   if (!in) return absl::NotFoundError(absl::StrCat("gripper file not found: '", yaml_path, "'"));
   std::stringstream text;
   text << in.rdbuf();
   const std::filesystem::path folder = std::filesystem::path(yaml_path).parent_path();
-  const MeshResolver resolver = [&](const std::string& path, double scale) {
-    const std::filesystem::path p(path);
+  const MeshResolver resolver = [&](const std::string& mesh_path, double scale) {
+    const std::filesystem::path p(mesh_path);
     return LoadMesh((p.is_absolute() ? p : folder / p).string(), scale);
   };
   FITGRASP_ASSIGN_OR_RETURN(GripperSpec spec, ParseGripperYaml(text.str(), yaml_path, resolver));

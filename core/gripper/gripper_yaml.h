@@ -23,9 +23,10 @@ absl::StatusOr<GripperSpec> ParseGripperYaml(const std::string& yaml_text,
                                              const std::string& source,
                                              const MeshResolver& resolve_mesh);
 
-/// Reads `yaml_path`, resolves meshes relative to its folder, and builds the model.
+/// Reads `path` (a gripper YAML, or a folder holding gripper.yaml), resolves meshes relative to
+/// its folder, and builds the model.
 /// Errors: kNotFound (file), kInvalidArgument (content), naming the file and field.
-absl::StatusOr<GripperModel> LoadGripper(const std::string& yaml_path,
+absl::StatusOr<GripperModel> LoadGripper(const std::string& path,
                                          const GripperModelOptions& options = {});
 
 /// Writes `spec` to `folder` as gripper.yaml plus binary STL meshes, all in G (metres), so that

@@ -43,7 +43,9 @@ absl::Status BaselineExplorer::Start(const PlanningScene& scene, double start_wi
         best = i;
       }
     }
-    anchors_.push_back(region.points.col(best));
+    anchors_.push_back(
+        CentreAcrossApproach(region.points, region.points.col(best), options_.pose.approach_axis_C,
+                             options_.pose.neighbourhood_radius, options_.pose.centre_steps));
     principal_axes_.push_back(
         PrincipalAxis(region.points, anchors_.back(), options_.pose.neighbourhood_radius));
     depths_.push_back(DepthAt(anchors_.back()));
@@ -111,7 +113,9 @@ std::vector<Seed> BaselineExplorer::Propose(int n) {
       // directions (along a shaft, around a ring) where it started, so one start point per
       // region would give the same grasp again and again.
       const std::vector<int>& m = members_[k];
-      const Eigen::Vector3d p = region_->points.col(m[pick % m.size()]);
+      const Eigen::Vector3d p = CentreAcrossApproach(
+          region_->points, region_->points.col(m[pick % m.size()]), options_.pose.approach_axis_C,
+          options_.pose.neighbourhood_radius, options_.pose.centre_steps);
       pose.depth = DepthAt(p);
       s.X_CG = SampleSeedPose(
           p, pose, bits, PrincipalAxis(region_->points, p, options_.pose.neighbourhood_radius));

@@ -48,6 +48,27 @@ Eigen::Isometry3d SampleSeedPose(const Eigen::Vector3d& anchor_C, const SeedPose
   return X;
 }
 
+Eigen::Vector3d CentreAcrossApproach(const Eigen::Matrix3Xd& points, const Eigen::Vector3d& p,
+                                     const Eigen::Vector3d& approach_C, double radius, int steps) {
+  const Eigen::Vector3d a = approach_C.normalized();
+  const double r2 = radius * radius;
+  Eigen::Vector3d centre = p;
+  for (int step = 0; step < steps; ++step) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int n = 0;
+    for (Eigen::Index i = 0; i < points.cols(); ++i) {
+      const Eigen::Vector3d d = points.col(i) - centre;
+      if (d.squaredNorm() > r2) continue;
+      sum += d;
+      ++n;
+    }
+    if (n < 10) break;
+    const Eigen::Vector3d shift = sum / n;
+    centre += shift - shift.dot(a) * a;
+  }
+  return centre;
+}
+
 std::optional<Eigen::Vector3d> PrincipalAxis(const Eigen::Matrix3Xd& points,
                                              const Eigen::Vector3d& anchor, double radius) {
   const double r2 = radius * radius;

@@ -47,6 +47,10 @@ struct SeedPoseOptions {
   SeedRoll roll = SeedRoll::kPrincipalAxis;
   double roll_jitter = 0.3490658503988659;  ///< rad (20°), uniform ± around the principal roll.
   double neighbourhood_radius = 0.015;      ///< Metres, for the principal axis.
+  /// Past the paper: mean-shift steps that move a start point sideways (across the approach
+  /// axis) to the centroid of the seed region within neighbourhood_radius, so the jaws start
+  /// around a small part's middle rather than astride its edge (0 = start at the point).
+  int centre_steps = 0;
 };
 
 /// A start pose at `anchor_C`: approach z_G uniform in the cone around the approach axis, origin
@@ -61,6 +65,11 @@ Eigen::Isometry3d SampleSeedPose(const Eigen::Vector3d& anchor_C, const SeedPose
 /// neighbourhood is too small or not elongated (largest/second eigenvalue below 2).
 std::optional<Eigen::Vector3d> PrincipalAxis(const Eigen::Matrix3Xd& points,
                                              const Eigen::Vector3d& anchor, double radius);
+
+/// `p` moved `steps` times across `approach_C` to the centroid of `points` within `radius` of it
+/// (a lateral mean shift); unchanged where fewer than 10 points are that close.
+Eigen::Vector3d CentreAcrossApproach(const Eigen::Matrix3Xd& points, const Eigen::Vector3d& p,
+                                     const Eigen::Vector3d& approach_C, double radius, int steps);
 
 /// Proposes ISF starts and learns from their outcomes within one request. The seam where the
 /// learned (R-CNN) explorer plugs in beside the baseline k-means explorer. Not thread-safe: the

@@ -58,8 +58,9 @@ double LowestFingertipHeight(const GripperModel& gripper, const PlanningScene& s
 // Backs a fit off along its approach until the fingertips clear the floor, and re-scores it.
 absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const PlanningScene& scene,
                                            const IsfResult& fit, const PlannerOptions& o) {
-  const double deficit =
-      o.floor_clearance - LowestFingertipHeight(gripper, scene, fit.X_CG, fit.width);
+  const double clearance =
+      std::max(o.floor_clearance, o.floor_clearance_sigmas * scene.floor_noise());
+  const double deficit = clearance - LowestFingertipHeight(gripper, scene, fit.X_CG, fit.width);
   if (deficit <= 0.0) return fit;
   const Eigen::Vector3d& up = scene.support_plane()->normal;  // Toward the sensor.
   const Eigen::Vector3d z = fit.X_CG.linear().col(2);

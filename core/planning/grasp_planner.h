@@ -57,7 +57,11 @@ struct PlannerOptions {
   /// support plane, a fit whose fingertips come closer than floor_clearance to it is backed off
   /// along its approach (at most max_floor_lift) and scored where it then stands.
   double floor_clearance = 0.0015;  ///< Metres.
-  double max_floor_lift = 0.006;    ///< Metres; 0 disables the lift.
+  /// ... and at least this many times the floor's measured depth noise (PlanningScene::
+  /// floor_noise): fingertips lowered to 1.5 mm above a floor with σ = 0.9 mm noise touched
+  /// three of its points and failed the approach check (flat pads beside a 16 mm square bar).
+  double floor_clearance_sigmas = 0.0;
+  double max_floor_lift = 0.006;  ///< Metres; 0 disables the lift.
   FreeRotationOptions free_rotation = {};
   /// The contact allowance of the collision test grows to this many times the fit's
   /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a

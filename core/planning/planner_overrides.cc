@@ -77,6 +77,8 @@ const std::vector<Entry>& Entries() {
                     "regret added per grasp a region has already given"),
       FITGRASP_REAL("floor_clearance", floor_clearance, 0.0, 0.05,
                     "fingertip clearance above the support plane, m"),
+      FITGRASP_REAL("floor_clearance_sigmas", floor_clearance_sigmas, 0.0, 10.0,
+                    "fingertip clearance as a multiple of the floor's depth noise"),
       FITGRASP_REAL("max_floor_lift", max_floor_lift, 0.0, 0.05,
                     "largest back-off along the approach to clear the floor, m (0 = off)"),
       FITGRASP_REAL("free_rotation_max_ratio", free_rotation.max_ratio, 0.0, 1.0,
@@ -95,6 +97,8 @@ const std::vector<Entry>& Entries() {
                     "seed origin beyond the anchor along the approach, m"),
       FITGRASP_REAL("seed_cone_half_angle", explorer.pose.cone_half_angle, 0.0, 3.1416,
                     "seed approach cone, rad"),
+      FITGRASP_INT("seed_centre_steps", explorer.pose.centre_steps, 0, 20,
+                   "lateral mean-shift steps of a seed toward its neighbourhood's centroid"),
       FITGRASP_INT("isf_levels", isf.levels, 1, 8, "ISF pyramid levels (L)"),
       FITGRASP_INT("isf_max_iterations", isf.max_iterations, 1, 100000, "ISF I0"),
       FITGRASP_REAL("isf_tolerance", isf.tolerance, 1e-6, 0.5, "ISF epsilon0"),
@@ -134,6 +138,16 @@ absl::Status ApplyPlannerOverride(const std::string& name, double value, Planner
   for (const Entry& e : Entries()) names.push_back(e.info.name);
   return absl::InvalidArgumentError(absl::StrCat("unknown planner option '", name,
                                                  "' (known: ", absl::StrJoin(names, ", "), ")"));
+}
+
+absl::Status ApplyGripperPlannerDefaults(const GripperSpec& gripper, PlannerOptions* options) {
+  for (const GripperSpec::PlannerDefault& d : gripper.planner_defaults) {
+    if (absl::Status s = ApplyPlannerOverride(d.name, d.value, options); !s.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          d.where, ": gripper '", gripper.name, "', field 'planner.", d.name, "': ", s.message()));
+    }
+  }
+  return absl::OkStatus();
 }
 
 absl::Status ApplyPlannerOverride(const std::string& assignment, PlannerOptions* options) {

@@ -5,6 +5,7 @@
 
 #include "absl/status/status.h"
 
+#include "core/gripper/gripper_spec.h"
 #include "core/planning/grasp_planner.h"
 
 namespace fitgrasp {
@@ -26,5 +27,10 @@ absl::Status ApplyPlannerOverride(const std::string& name, double value, Planner
 
 /// Parses "name=value" and applies it. Errors: kInvalidArgument naming the text.
 absl::Status ApplyPlannerOverride(const std::string& assignment, PlannerOptions* options);
+
+/// Applies the planner defaults a gripper file carries (GripperSpec::planner_defaults), in file
+/// order. Call before a request's own overrides so that those win. Errors: kInvalidArgument
+/// naming the file position, the gripper and the entry.
+absl::Status ApplyGripperPlannerDefaults(const GripperSpec& gripper, PlannerOptions* options);
 
 }  // namespace fitgrasp

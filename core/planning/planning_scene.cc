@@ -30,33 +30,36 @@ bool InsideBin(const BinModel& bin, const Eigen::Isometry3d& X_BC, double wall_m
 // Below the floor by this much still counts as the floor (noise), metres.
 constexpr double kFloorDepthTolerance = 0.005;
 
-// The floor band left out of the ISF surface: max(isf_floor_band, isf_floor_band_sigmas · σ̂),
-// at most kFloorDepthTolerance, where σ̂ = 1.4826 · MAD of the signed distances of the points
-// within kFloorDepthTolerance of the plane (floor noise; parts touching the floor are few of them).
-// `plane` is oriented toward the sensor. Without a bin model the plane is only a support (a table)
-// when next to nothing lies behind it: the dominant plane of a scene may also be a large face of a
-// part.
-double FloorBand(const PointCloud& cloud, const PlaneFit& plane, bool is_bin_floor,
-                 const ScenePreparationOptions& o) {
-  if (!(o.isf_floor_band > 0.0)) return 0.0;
+// Floor noise σ̂ = 1.4826 · MAD of the signed distances of the points within
+// kFloorDepthTolerance of the plane (parts touching the floor are few of them); 0 when fewer
+// than 100 are. `plane` is oriented toward the sensor; `behind` counts the points farther below.
+double FloorNoise(const PointCloud& cloud, const PlaneFit& plane, int* behind) {
   std::vector<double> h;
-  int behind = 0;
+  *behind = 0;
   for (int i = 0; i < cloud.size(); ++i) {
     const double d = plane.normal.dot(cloud.points.col(i)) + plane.offset;
     if (std::abs(d) < kFloorDepthTolerance) h.push_back(d);
-    if (d <= -kFloorDepthTolerance) ++behind;
+    if (d <= -kFloorDepthTolerance) ++*behind;
   }
-  if (!is_bin_floor && behind > cloud.size() / 100) return 0.0;
-  double band = o.isf_floor_band;
-  if (h.size() >= 100) {
-    const auto mid = h.begin() + static_cast<long>(h.size() / 2);
-    std::nth_element(h.begin(), mid, h.end());
-    const double median = *mid;
-    for (double& d : h) d = std::abs(d - median);
-    std::nth_element(h.begin(), mid, h.end());
-    band = std::max(band, o.isf_floor_band_sigmas * 1.4826 * *mid);
-  }
-  return std::min(band, kFloorDepthTolerance);
+  if (h.size() < 100) return 0.0;
+  const auto mid = h.begin() + static_cast<long>(h.size() / 2);
+  std::nth_element(h.begin(), mid, h.end());
+  const double median = *mid;
+  for (double& d : h) d = std::abs(d - median);
+  std::nth_element(h.begin(), mid, h.end());
+  return 1.4826 * *mid;
+}
+
+// The floor band left out of the ISF surface: max(isf_floor_band, isf_floor_band_sigmas · σ̂),
+// at most kFloorDepthTolerance. Without a bin model the plane is only a support (a table) when
+// next to nothing lies behind it: the dominant plane of a scene may also be a large face of a
+// part.
+double FloorBand(double noise, int behind, int cloud_size, bool is_bin_floor,
+                 const ScenePreparationOptions& o) {
+  if (!(o.isf_floor_band > 0.0)) return 0.0;
+  if (!is_bin_floor && behind > cloud_size / 100) return 0.0;
+  return std::min(std::max(o.isf_floor_band, o.isf_floor_band_sigmas * noise),
+                  kFloorDepthTolerance);
 }
 
 }  // namespace
@@ -189,7 +192,10 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   }
   // What ISF fits: the whole cloud or the bin's contents, without the floor band.
   const bool contents_only = bin && options.fit_bin_contents_only;
-  const double band = plane ? FloorBand(cloud, *plane, bin.has_value(), options) : 0.0;
+  int behind = 0;
+  const double floor_noise = plane ? FloorNoise(cloud, *plane, &behind) : 0.0;
+  const double band =
+      plane ? FloorBand(floor_noise, behind, cloud.size(), bin.has_value(), options) : 0.0;
   PointCloud surface;
   if (contents_only || band > 0.0) {
     std::vector<int> keep;
@@ -248,6 +254,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   scene.support_plane_ = std::move(plane);
   scene.input_points_ = cloud_C.size();
   scene.virtual_points_ = virtual_points;
+  scene.floor_noise_ = floor_noise;
   scene.estimated_normals_ = estimated;
   times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   scene.times_ = times;

@@ -109,6 +109,9 @@ class PlanningScene {
   const ScenePyramid& pyramid() const { return pyramid_; }
   const SceneCollisionChecker& obstacles() const { return obstacles_; }
   int input_points() const { return input_points_; }
+  /// Robust σ of the support plane's points about it, metres (0 without a plane, or with
+  /// fewer than 100 points on it): the sensor's depth noise on the floor.
+  double floor_noise() const { return floor_noise_; }
   /// Virtual points added below sharp edges (part of cloud(), at its end).
   int virtual_points() const { return virtual_points_; }
   double prepare_ms() const { return times_.total_ms; }
@@ -131,6 +134,7 @@ class PlanningScene {
   SceneCollisionChecker obstacles_;
   int input_points_ = 0;
   int virtual_points_ = 0;
+  double floor_noise_ = 0.0;
   std::optional<BinModel> bin_;
   Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();  ///< bin_->X_CB⁻¹.
   double bin_wall_margin_ = 0.0;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 namespace fitgrasp {
@@ -43,13 +44,17 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
   if (static_cast<int64_t>(nu) * nv > 20'000'000) return out;  // Not a bin: leave it alone.
   std::vector<int> top(static_cast<size_t>(nu) * static_cast<size_t>(nv), -1);
   std::vector<float> height(top.size(), 0.0f);  // 0 = floor level or unseen.
+  // The height-map cell of a point.
+  auto cell_of = [&](const Eigen::Vector3d& p) {
+    const int a = std::clamp(static_cast<int>((p.dot(u) - u_min) / cell), 0, nu - 1);
+    const int b = std::clamp(static_cast<int>((p.dot(v) - v_min) / cell), 0, nv - 1);
+    return static_cast<size_t>(b) * static_cast<size_t>(nu) + static_cast<size_t>(a);
+  };
   for (int i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d p = cloud.points.col(i);
     const double h = up.dot(p) + offset;
     if (h < options.min_step) continue;
-    const int a = std::clamp(static_cast<int>((p.dot(u) - u_min) / cell), 0, nu - 1);
-    const int b = std::clamp(static_cast<int>((p.dot(v) - v_min) / cell), 0, nv - 1);
-    const size_t k = static_cast<size_t>(b) * static_cast<size_t>(nu) + static_cast<size_t>(a);
+    const size_t k = cell_of(p);
     if (top[k] < 0 || h > height[k]) {
       top[k] = i;
       height[k] = static_cast<float>(h);
@@ -57,8 +62,18 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
   }
   const double cos_tilt = std::cos(options.max_edge_tilt);
   const int da[4] = {1, -1, 0, 0}, db[4] = {0, 0, 1, -1};
-  std::vector<Eigen::Vector3d> points, normals;
-  std::vector<int32_t> labels;
+  // Pass 1: edge cells. A top-face cell is on an edge when, in one of the four grid directions,
+  // the cell behind it is seen at about its height and the cell beyond is a cliff (empty or at
+  // least min_step lower); the wall goes down to the highest level seen within the look-ahead
+  // (the floor when none is seen). The grid directions only tell which way is out.
+  struct Edge {
+    int top;                   // Cloud index of the cell's highest point.
+    Eigen::Vector2d position;  // (u, v) of that point.
+    Eigen::Vector2d out;       // Sum of the cliff directions.
+    double high, low;          // Wall from `high` down to `low` (heights above the plane).
+  };
+  std::vector<Edge> edges;
+  std::vector<int> edge_of(top.size(), -1);
   for (int b = 0; b < nv; ++b) {
     for (int a = 0; a < nu; ++a) {
       const size_t k = static_cast<size_t>(b) * static_cast<size_t>(nu) + static_cast<size_t>(a);
@@ -66,6 +81,8 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
       const int i = top[k];
       if (cloud.normals.col(i).dot(up) < cos_tilt) continue;  // Not a top face: no sharp edge.
       const double h = height[k];
+      Eigen::Vector2d out_sum = Eigen::Vector2d::Zero();
+      double low = h;
       for (int d = 0; d < 4; ++d) {
         // An edge has face behind it: the cell opposite the drop is seen at about this height
         // (ragged rows of cells along an edge would otherwise sprout sideways walls).
@@ -74,8 +91,6 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
         const size_t kb =
             static_cast<size_t>(bb) * static_cast<size_t>(nu) + static_cast<size_t>(ab);
         if (top[kb] < 0 || std::abs(height[kb] - h) > options.min_step) continue;
-        // A cliff: the next cell is empty or lower by min_step; the wall goes down to the
-        // highest level seen within the look-ahead (the floor when nothing is seen).
         double beyond = -1.0;
         bool inside = true;
         bool cliff = true;
@@ -92,18 +107,77 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
           beyond = std::max(beyond, static_cast<double>(height[k2]));
         }
         if (!inside || !cliff) continue;
-        const double low = std::max(0.0, beyond);
-        if (h - low < options.min_step) continue;
-        // A wall at the cell border, from the top down to the lower level.
-        const Eigen::Vector3d out_dir = da[d] * u + db[d] * v;
-        const Eigen::Vector3d p_top = cloud.points.col(i);
-        const Eigen::Vector3d base = p_top - (up.dot(p_top) + offset) * up + 0.5 * cell * out_dir;
-        for (double z = h - options.spacing; z > low; z -= options.spacing) {
-          points.push_back(base + z * up);
-          normals.push_back(out_dir);
-          labels.push_back(kVirtualPointLabel);
-        }
+        const double level = std::max(0.0, beyond);
+        if (h - level < options.min_step) continue;
+        out_sum += Eigen::Vector2d(da[d], db[d]);
+        low = std::min(low, level);
       }
+      if (out_sum.squaredNorm() < 0.5) continue;  // No cliff, or two opposite ones cancel.
+      const Eigen::Vector3d p = cloud.points.col(i);
+      edge_of[k] = static_cast<int>(edges.size());
+      edges.push_back({i, Eigen::Vector2d(p.dot(u), p.dot(v)), out_sum.normalized(), h, low});
+    }
+  }
+  // Each edge cell's position: its top-face point farthest out (the highest point of a flat
+  // face lies anywhere in the cell).
+  for (int i = 0; i < cloud.size(); ++i) {
+    const Eigen::Vector3d p = cloud.points.col(i);
+    const double h = up.dot(p) + offset;
+    if (h < options.min_step) continue;
+    const size_t k = cell_of(p);
+    if (edge_of[k] < 0 || std::abs(h - height[k]) > options.min_step) continue;
+    Edge& e = edges[static_cast<size_t>(edge_of[k])];
+    const Eigen::Vector2d q(p.dot(u), p.dot(v));
+    if (q.dot(e.out) > e.position.dot(e.out)) e.position = q;
+  }
+  // Pass 2: each edge's wall lies on the line fitted through the edge points around it (grid
+  // steps would make a slanted edge a staircase with normals 45° off), moved out by
+  // edge_offset (the last point seen on a top face lies inside its true edge), normal
+  // perpendicular to that line, toward the cliff. A corner (no dominant direction) keeps the
+  // cliff direction.
+  const int reach = std::max(1, static_cast<int>(std::ceil(options.edge_fit_radius / cell)));
+  std::vector<Eigen::Vector3d> points, normals;
+  std::vector<int32_t> labels;
+  for (const Edge& e : edges) {
+    const int a = std::clamp(static_cast<int>((e.position.x() - u_min) / cell), 0, nu - 1);
+    const int b = std::clamp(static_cast<int>((e.position.y() - v_min) / cell), 0, nv - 1);
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+    int n = 0;
+    for (int b2 = std::max(0, b - reach); b2 <= std::min(nv - 1, b + reach); ++b2) {
+      for (int a2 = std::max(0, a - reach); a2 <= std::min(nu - 1, a + reach); ++a2) {
+        const int j =
+            edge_of[static_cast<size_t>(b2) * static_cast<size_t>(nu) + static_cast<size_t>(a2)];
+        if (j < 0) continue;
+        const Edge& f = edges[static_cast<size_t>(j)];
+        if (f.out.dot(e.out) < 0.0) continue;  // The other side of a thin part.
+        const Eigen::Vector2d d = f.position - e.position;
+        if (d.norm() > options.edge_fit_radius) continue;
+        sum += d;
+        outer += d * d.transpose();
+        ++n;
+      }
+    }
+    Eigen::Vector2d normal = e.out;
+    Eigen::Vector2d position = e.position;
+    if (n >= 3) {
+      const Eigen::Vector2d mean = sum / n;
+      const Eigen::Matrix2d covariance = outer / n - mean * mean.transpose();
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance);
+      if (eig.eigenvalues()[1] > 4.0 * eig.eigenvalues()[0]) {  // A line, not a corner.
+        normal = eig.eigenvectors().col(0);
+        if (normal.dot(e.out) < 0.0) normal = -normal;
+        // Onto the fitted line (through the neighbours' mean).
+        position = e.position + (mean.dot(normal)) * normal;
+      }
+    }
+    position += options.edge_offset * normal;
+    const Eigen::Vector3d out_dir = normal.x() * u + normal.y() * v;
+    const Eigen::Vector3d base = position.x() * u + position.y() * v - offset * up;
+    for (double z = e.high - options.spacing; z > e.low; z -= options.spacing) {
+      points.push_back(base + z * up);
+      normals.push_back(out_dir);
+      labels.push_back(kVirtualPointLabel);
     }
   }
   out.points.resize(3, static_cast<Eigen::Index>(points.size()));

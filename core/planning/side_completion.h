@@ -9,8 +9,9 @@ namespace fitgrasp {
 
 /// Options of CompleteOccludedSides.
 struct SideCompletionOptions {
-  /// Off by default: on simulated single-part bins it made grasps fail the ground-truth check
-  /// more often (hex bar: 3 of 10 pass with it, 9 of 10 without).
+  /// Off by default: on simulated single-part bins it made the groove gripper's grasps fail the
+  /// ground-truth check more often (hex bar: 3 of 10 pass with it, 9 of 10 without). The
+  /// flat-pad gripper (grippers/flat_pad) turns it on: its pads close on exactly those sides.
   bool enabled = false;
   /// Height-map cell on the support plane, metres: coarser than the point spacing, or sampling
   /// holes in a top face look like cliffs.
@@ -25,6 +26,11 @@ struct SideCompletionOptions {
   /// floor when none is seen). The cell right beyond must be empty or at least min_step lower:
   /// a cliff, not a curved surface falling away.
   int look_ahead_cells = 4;
+  /// A wall lies on the line fitted through the edge points within this radius, metres.
+  double edge_fit_radius = 0.004;
+  /// ... moved out by this much, metres: the last point seen on a top face lies about half a
+  /// sample spacing inside its edge.
+  double edge_offset = 0.0005;
 };
 
 /// Label of the virtual points in the returned cloud.

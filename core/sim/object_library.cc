@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <numbers>
+#include <set>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
@@ -415,9 +416,17 @@ std::vector<Entry> BuildCatalogue() {
   AddTubesSpacersConnectors(&entries);
   AddProfilesAndBrackets(&entries);
   AddGearsHooksHandles(&entries);
+  // Round parts lying on their side sit in the default gripper's grooves; everything else is held
+  // by its flat sides, which the flat-pad fingertips are made for.
+  const std::set<std::string> grooved_categories = {"shaft", "stepped_shaft", "pin", "bolt"};
+  const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
   for (Entry& entry : entries) {
     entry.info.grasp.p_OF *= kMm;
     entry.info.grasp.width *= kMm;
+    entry.info.gripper =
+        grooved_categories.count(entry.info.category) > 0 || grooved_ids.count(entry.info.id) > 0
+            ? "default"
+            : "flat_pad";
   }
   return entries;
 }

@@ -21,12 +21,16 @@ struct GraspFeature {
 };
 
 /// One part of the built-in library: a stable id (also the mesh file stem), a readable name, a
-/// category, and the feature the default gripper (10-30 mm jaw) grasps.
+/// category, the feature a 10-30 mm parallel jaw grasps, and the shipped fingertips made for it.
 struct LibraryObjectInfo {
   std::string id;        ///< e.g. "shaft_d20_l80"; never changes once released.
   std::string name;      ///< e.g. "plain shaft, 20 mm x 80 mm".
   std::string category;  ///< e.g. "shaft", "nut", "l_profile".
   GraspFeature grasp;
+  /// The shipped gripper (folder under grippers/) whose fingertips are shaped for this part, as a
+  /// cell would fit them: "default" (10 mm-radius grooves) for round parts lying on their side,
+  /// "flat_pad" for parts held by flat sides.
+  std::string gripper = "default";
 };
 
 /// A library part with its mesh: closed, outward-oriented, in O, metres.

@@ -162,7 +162,7 @@ TEST_F(GraspClientServerTest, ListsTheServersGrippers) {
   const auto grippers = client_->ListGrippers();
 
   ASSERT_THAT(grippers, IsOk());
-  ASSERT_EQ(grippers->size(), 1u);
+  ASSERT_EQ(grippers->size(), 2u);  // The shipped default and flat_pad, by name.
   EXPECT_EQ((*grippers)[0].name, "default");
   EXPECT_NEAR((*grippers)[0].min_width, 0.010, 1e-12);
 }

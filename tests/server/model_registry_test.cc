@@ -21,9 +21,11 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
 
   const std::vector<GripperInfo> grippers = registry.List();
-  ASSERT_EQ(grippers.size(), 1u);
+  ASSERT_EQ(grippers.size(), 2u);  // grippers/default and grippers/flat_pad.
   EXPECT_EQ(grippers[0].name, "default");
   EXPECT_TRUE(grippers[0].is_default);
+  EXPECT_EQ(grippers[1].name, "flat_pad");
+  EXPECT_FALSE(grippers[1].is_default);
   EXPECT_THAT(grippers[0].source, HasSubstr("file:"));
   EXPECT_EQ(grippers[0].sha256.size(), 64u);
   EXPECT_DOUBLE_EQ(grippers[0].max_width, 0.030);
@@ -100,10 +102,17 @@ TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
   ModelRegistry empty({.default_gripper = ""});
 
+  ModelRegistry one({.default_gripper = ""});
+  const testing::GripperFiles files = testing::DefaultGripperFiles();
+  ASSERT_THAT(one.Register(files.yaml, files.meshes, false), IsOk());
+
   EXPECT_THAT(registry.Find("vacuum"),
               StatusIs(absl::StatusCode::kNotFound, HasSubstr("unknown gripper 'vacuum' (loaded: "
-                                                              "default)")));
-  EXPECT_THAT(registry.Find(""), IsOk());  // The only one.
+                                                              "default, flat_pad)")));
+  // No configured default: the only gripper is the default, of two none is.
+  EXPECT_THAT(one.Find(""), IsOk());
+  EXPECT_THAT(registry.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition,
+                                          HasSubstr("no default gripper (2 loaded)")));
   EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 

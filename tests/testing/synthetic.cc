@@ -144,14 +144,17 @@ PointCloud ShaftOnTable(double radius, double table_z, double spacing) {
     p.push_back(q);
     n.push_back(shaft.normals.col(i));
   }
+  PointCloud cloud = CloudFrom(p, n);
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
+PointCloud CloudFrom(const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& n) {
   PointCloud cloud;
   cloud.points.resize(3, static_cast<Eigen::Index>(p.size()));
-  cloud.normals.resize(3, static_cast<Eigen::Index>(p.size()));
-  for (size_t i = 0; i < p.size(); ++i) {
-    cloud.points.col(static_cast<Eigen::Index>(i)) = p[i];
-    cloud.normals.col(static_cast<Eigen::Index>(i)) = n[i];
-  }
-  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  cloud.normals.resize(3, static_cast<Eigen::Index>(n.size()));
+  for (size_t i = 0; i < p.size(); ++i) cloud.points.col(static_cast<Eigen::Index>(i)) = p[i];
+  for (size_t i = 0; i < n.size(); ++i) cloud.normals.col(static_cast<Eigen::Index>(i)) = n[i];
   return cloud;
 }
 

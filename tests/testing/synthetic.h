@@ -40,6 +40,9 @@ GripperModel FlatPadGripper(double min_width, double max_width, double width, do
 /// Adds N(0, sigma) noise along each axis and drops a `drop_fraction` of the points at random.
 PointCloud Perturb(const PointCloud& cloud, double sigma, double drop_fraction, uint64_t seed);
 
+/// A cloud of points `p` with normals `n` (same length), in the frame it is given in.
+PointCloud CloudFrom(const std::vector<Eigen::Vector3d>& p, const std::vector<Eigen::Vector3d>& n);
+
 /// What a camera at the origin looking down +z sees of a 20 mm shaft (radius `radius`, along x,
 /// 80 mm long) lying on a table at z = `table_z`: the table plane (0.2 m square) and the shaft's
 /// upper half, sampled at `spacing`, normals toward the camera, sensor origin set.

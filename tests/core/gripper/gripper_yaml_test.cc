@@ -113,6 +113,55 @@ TEST(GripperYamlTest, DefaultGripperLoadsAsDocumented) {
   EXPECT_TRUE(model->spec().X_GT.translation().isApprox(Eigen::Vector3d(0, 0, -0.115)));
 }
 
+TEST(GripperYamlTest, FlatPadGripperLoadsFromItsFolderWithItsPlannerDefaults) {
+  const auto model = LoadGripper(SourcePath("grippers/flat_pad"));  // The folder, not the file.
+
+  ASSERT_THAT(model, IsOk());
+  EXPECT_EQ(model->name(), "flat_pad");
+  EXPECT_DOUBLE_EQ(model->min_width(), 0.010);
+  EXPECT_DOUBLE_EQ(model->max_width(), 0.030);
+  // The pads are planes at |y| = width / 2 facing each other.
+  for (int f = 0; f < 2; ++f) {
+    const TriangleMesh& pad = model->spec().fingers[f].contact;
+    const double side = f == 0 ? -1.0 : 1.0;
+    for (int v = 0; v < pad.num_vertices(); ++v)
+      EXPECT_NEAR(pad.vertices(1, v), side * 0.010, 1e-7);
+  }
+  const auto& defaults = model->spec().planner_defaults;
+  ASSERT_EQ(defaults.size(), 3u);
+  EXPECT_EQ(defaults[0].name, "side_completion");
+  EXPECT_DOUBLE_EQ(defaults[0].value, 1.0);
+  EXPECT_THAT(defaults[0].where, HasSubstr("grippers/flat_pad/gripper.yaml:"));
+}
+
+TEST(GripperYamlTest, PlannerDefaultsKeepFileOrderAndRefuseNonNumbers) {
+  const MeshResolver resolver = [](const std::string& path,
+                                   double) -> absl::StatusOr<TriangleMesh> {
+    const GripperSpec& d = DefaultGripper().spec();
+    return path == "nb"   ? d.fingers[0].body
+           : path == "nc" ? d.fingers[0].contact
+           : path == "pb" ? d.fingers[1].body
+                          : d.fingers[1].contact;
+  };
+  const std::string base =
+      "format_version: 1\nname: g\nwidth: {min: 0.01, max: 0.03, initial: 0.015}\n"
+      "fingers:\n  - {side: negative, body: nb, contact: nc}\n"
+      "  - {side: positive, body: pb, contact: pc}\n";
+
+  const auto spec =
+      ParseGripperYaml(base + "planner:\n  clusters: 3\n  max_grasps: 4\n", "g.yaml", resolver);
+  const auto bad = ParseGripperYaml(base + "planner:\n  clusters: many\n", "g.yaml", resolver);
+
+  ASSERT_THAT(spec, IsOk());
+  ASSERT_EQ(spec->planner_defaults.size(), 2u);
+  EXPECT_EQ(spec->planner_defaults[0].name, "clusters");
+  EXPECT_EQ(spec->planner_defaults[1].name, "max_grasps");
+  EXPECT_DOUBLE_EQ(spec->planner_defaults[1].value, 4.0);
+  EXPECT_EQ(spec->planner_defaults[0].where, "g.yaml:8:3");
+  EXPECT_THAT(bad, StatusIs(absl::StatusCode::kInvalidArgument,
+                            HasSubstr("g.yaml:8:13: field 'planner.clusters'")));
+}
+
 TEST(GripperYamlTest, SaveThenLoadGivesTheSameGripper) {
   const ScopedTempDir dir;
   const GripperModel& original = DefaultGripper();

@@ -1,5 +1,7 @@
 #include "core/planning/baseline_explorer.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "tests/testing/synthetic.h"
@@ -51,6 +53,29 @@ TEST(BaselineExplorerTest, TheFirstSeedOfEveryCentreIsAtTheCentre) {
     // The origin lies on the approach line through the anchor.
     EXPECT_LT(offset.cross(s.X_CG.linear().col(2)).norm(), 1e-9) << "seed " << s.index;
   }
+}
+
+TEST(BaselineExplorerTest, CentringMovesAStartAcrossTheApproachToThePartsMiddle) {
+  // The top of a 24 mm disc at z = 0.5 seen along +z, and a start point 8 mm off its middle.
+  Eigen::Matrix3Xd disc(3, 0);
+  for (double x = -0.012; x <= 0.012 + 1e-9; x += 0.001) {
+    for (double y = -0.012; y <= 0.012 + 1e-9; y += 0.001) {
+      if (std::hypot(x, y) > 0.012) continue;
+      disc.conservativeResize(3, disc.cols() + 1);
+      disc.col(disc.cols() - 1) = Eigen::Vector3d(x, y, 0.5);
+    }
+  }
+  const Eigen::Vector3d start(0.008, 0.0, 0.5);
+  const Eigen::Vector3d approach = Eigen::Vector3d::UnitZ();
+
+  const Eigen::Vector3d none = CentreAcrossApproach(disc, start, approach, 0.015, 0);
+  const Eigen::Vector3d one = CentreAcrossApproach(disc, start, approach, 0.015, 1);
+  const Eigen::Vector3d three = CentreAcrossApproach(disc, start, approach, 0.015, 3);
+
+  EXPECT_TRUE(none.isApprox(start));
+  EXPECT_LT(one.head<2>().norm(), 0.006);    // Each step moves toward the middle, ...
+  EXPECT_LT(three.head<2>().norm(), 0.002);  // ... the radius then covering all of the disc.
+  EXPECT_DOUBLE_EQ(three.z(), 0.5);          // Only across the approach axis.
 }
 
 }  // namespace

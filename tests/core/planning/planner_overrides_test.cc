@@ -22,6 +22,24 @@ TEST(PlannerOverridesTest, SetsTheNamedFieldsIncludingNestedOnes) {
   EXPECT_FALSE(options.align_free_rotation);
 }
 
+TEST(PlannerOverridesTest, GripperDefaultsApplyInOrderAndNameTheFileOnError) {
+  GripperSpec gripper;
+  gripper.name = "pads";
+  gripper.planner_defaults = {{"side_completion", 1.0, "pads.yaml:30:3"},
+                              {"seed_centre_steps", 3.0, "pads.yaml:31:3"}};
+  PlannerOptions options;
+
+  ASSERT_TRUE(ApplyGripperPlannerDefaults(gripper, &options).ok());
+  EXPECT_TRUE(options.scene.side_completion.enabled);
+  EXPECT_EQ(options.explorer.pose.centre_steps, 3);
+
+  gripper.planner_defaults.push_back({"max_grapes", 2.0, "pads.yaml:32:3"});
+  const absl::Status s = ApplyGripperPlannerDefaults(gripper, &options);
+  EXPECT_EQ(s.code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(s.message()),
+              HasSubstr("pads.yaml:32:3: gripper 'pads', field 'planner.max_grapes'"));
+}
+
 TEST(PlannerOverridesTest, UnknownNameListsTheKnownOnes) {
   PlannerOptions options;
 

@@ -1,5 +1,7 @@
 #include "core/planning/side_completion.h"
 
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "core/geometry/mesh_primitives.h"
@@ -17,7 +19,6 @@ using testing::Pose;
 PointCloud TopView(const TriangleMesh& mesh, const Eigen::Isometry3d& X_CO) {
   const PointCloud floor = testing::TableOnly(0.5, 0.0015);
   const PointCloud part = testing::SampleMesh(mesh, 0.0015, X_CO);
-  PointCloud out;
   std::vector<Eigen::Vector3d> p, n;
   for (int i = 0; i < part.size(); ++i) {
     if (part.normals.col(i).z() < -0.2) {  // Faces the camera (looking along +z).
@@ -29,13 +30,30 @@ PointCloud TopView(const TriangleMesh& mesh, const Eigen::Isometry3d& X_CO) {
     p.push_back(floor.points.col(i));
     n.push_back(floor.normals.col(i));
   }
-  out.points.resize(3, static_cast<Eigen::Index>(p.size()));
-  out.normals.resize(3, static_cast<Eigen::Index>(p.size()));
-  for (size_t i = 0; i < p.size(); ++i) {
-    out.points.col(static_cast<Eigen::Index>(i)) = p[i];
-    out.normals.col(static_cast<Eigen::Index>(i)) = n[i];
+  return testing::CloudFrom(p, n);
+}
+
+// What a depth camera above sees of a 2·half block turned `yaw` about the vertical on the floor
+// at z = 0.5: its top face on a 0.75 mm lattice out to the edges (a mesh sampler keeps away from
+// them), and the floor around it.
+PointCloud SeenFromAbove(const Eigen::Vector3d& half, double yaw) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
+  std::vector<Eigen::Vector3d> p, n;
+  const double step = 0.00075;
+  for (double x = -half.x(); x <= half.x() + 1e-9; x += step) {
+    for (double y = -half.y(); y <= half.y() + 1e-9; y += step) {
+      p.push_back(R * Eigen::Vector3d(x, y, 0) + Eigen::Vector3d(0, 0, 0.5 - 2.0 * half.z()));
+      n.push_back(-Eigen::Vector3d::UnitZ());
+    }
   }
-  return out;
+  for (int i = 0; i < floor.size(); ++i) {
+    const Eigen::Vector3d q = R.transpose() * floor.points.col(i);
+    if (std::abs(q.x()) <= half.x() + 0.002 && std::abs(q.y()) <= half.y() + 0.002) continue;
+    p.push_back(floor.points.col(i));
+    n.push_back(floor.normals.col(i));
+  }
+  return testing::CloudFrom(p, n);
 }
 
 PlaneFit Floor() {
@@ -47,22 +65,55 @@ PlaneFit Floor() {
 
 TEST(SideCompletionTest, BoxOnTheFloorGetsVerticalWallsDownToTheFloor) {
   // A 20 x 30 x 12 mm block whose side faces the camera cannot see.
-  const TriangleMesh box = MakeBoxMesh({0.020, 0.030, 0.012});
 
   const PointCloud walls =
-      CompleteOccludedSides(TopView(box, Pose({0, 0, 0.494}, {0, 0, 0})), Floor(), kOn);
+      CompleteOccludedSides(SeenFromAbove({0.010, 0.015, 0.006}, 0.0), Floor(), kOn);
 
   ASSERT_GT(walls.size(), 100);
   for (int i = 0; i < walls.size(); ++i) {
     const Eigen::Vector3d p = walls.points.col(i);
     EXPECT_GT(p.z(), 0.488 - 1e-9);  // Between the block's top (z = 0.488) ...
     EXPECT_LT(p.z(), 0.500);         // ... and the floor.
-    const bool on_x_side = std::abs(std::abs(p.x()) - 0.010) < 0.002;
-    const bool on_y_side = std::abs(std::abs(p.y()) - 0.015) < 0.002;
+    const bool on_x_side = std::abs(std::abs(p.x()) - 0.010) < 0.001;
+    const bool on_y_side = std::abs(std::abs(p.y()) - 0.015) < 0.001;
     EXPECT_TRUE(on_x_side || on_y_side) << p.transpose();
     EXPECT_NEAR(walls.normals.col(i).z(), 0.0, 1e-9);                            // Horizontal, ...
     EXPECT_GT(walls.normals.col(i).dot(Eigen::Vector3d(p.x(), p.y(), 0)), 0.0);  // ... outward.
   }
+}
+
+TEST(SideCompletionTest, SlantedFacesGetWallsOnTheirPlanesWithTheirNormals) {
+  // The block turned 30° about the vertical: its edges run across the height-map grid, which
+  // must not turn them into staircases with grid-aligned normals.
+  const double yaw = 30.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d half(0.010, 0.015, 0.006);
+
+  const PointCloud walls = CompleteOccludedSides(SeenFromAbove(half, yaw), Floor(), kOn);
+
+  ASSERT_GT(walls.size(), 100);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  int on_face = 0, on_plane = 0, aligned = 0;
+  for (int i = 0; i < walls.size(); ++i) {
+    const Eigen::Vector3d p_O =
+        R.transpose() * (walls.points.col(i) - Eigen::Vector3d(0, 0, 0.5 - half.z()));
+    const Eigen::Vector3d n_O = R.transpose() * walls.normals.col(i);
+    // The nearer of the two face families (x = ±10 mm, y = ±15 mm), away from the corners.
+    const double dx = std::abs(std::abs(p_O.x()) - half.x());
+    const double dy = std::abs(std::abs(p_O.y()) - half.y());
+    const bool x_face = dx < dy;
+    if ((x_face ? std::abs(p_O.y()) > half.y() - 0.003 : std::abs(p_O.x()) > half.x() - 0.003))
+      continue;
+    ++on_face;
+    on_plane += (x_face ? dx : dy) < 0.001;
+    const Eigen::Vector3d face_normal = x_face ? Eigen::Vector3d(p_O.x() > 0 ? 1 : -1, 0, 0)
+                                               : Eigen::Vector3d(0, p_O.y() > 0 ? 1 : -1, 0);
+    aligned += n_O.dot(face_normal) > std::cos(10.0 * std::numbers::pi / 180.0);
+  }
+  ASSERT_GT(on_face, 100);
+  // Sampling leaves each edge ragged by up to a height-map cell; nine in ten wall points lie
+  // within 1 mm of their face and within 10° of its normal.
+  EXPECT_GT(on_plane, 0.9 * on_face);
+  EXPECT_GT(aligned, 0.9 * on_face);
 }
 
 TEST(SideCompletionTest, RoundShaftGetsNoPointInsideIt) {
