@@ -92,7 +92,7 @@ Eigen::Isometry3d SeedPose(const PointCloud& object, int i, double depth, std::m
 }
 
 int RunFit(const FitArgs& args) {
-  auto gripper = LoadGripper(args.gripper);
+  auto gripper = LoadGripperByNameOrPath(args.gripper);
   if (!gripper.ok()) return Fail(gripper.status());
   auto object = LoadObject(args);
   if (!object.ok()) return Fail(object.status());
@@ -250,7 +250,7 @@ absl::StatusOr<PlanResult> PlanOnServer(const PlanArgs& args, const std::string&
 
 int RunPlan(const PlanArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto gripper = LoadGripper(args.gripper);
+  auto gripper = LoadGripperByNameOrPath(args.gripper);
   if (!gripper.ok()) return Fail(gripper.status());
   auto volume = GripperCollisionVolume::Create(*gripper);
   if (!volume.ok()) return Fail(volume.status());
@@ -412,7 +412,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--cloud", plan.cloud, "Scene cloud (PCD/PLY, metres, camera frame)");
   plan_cmd->add_option("--unit-scale", plan.unit_scale, "Multiply coordinates (0.001 for mm)")
       ->capture_default_str();
-  plan_cmd->add_option("--gripper", plan.gripper, "Gripper YAML, or a folder holding gripper.yaml")
+  plan_cmd
+      ->add_option("--gripper", plan.gripper,
+                   "Gripper YAML, a folder holding gripper.yaml, or a shipped gripper's name "
+                   "(default, flat_pad)")
       ->capture_default_str();
   plan_cmd->add_option("--explorer", plan.explorer, "baseline (k-means + guided sampling)")
       ->capture_default_str();

@@ -23,7 +23,6 @@
 #include "absl/strings/str_cat.h"
 #include <CLI/CLI.hpp>
 
-#include "core/common/data_path.h"
 #include "core/evaluation/evaluation_report.h"
 #include "core/evaluation/evaluation_summary.h"
 #include "core/evaluation/grasp_evaluator.h"
@@ -56,19 +55,6 @@ int Fail(const absl::Status& status) {
                  code == absl::StatusCode::kFailedPrecondition
              ? kExitBadInput
              : kExitInternal;
-}
-
-// A gripper YAML path or folder, or the name of a bundled gripper (grippers/NAME/gripper.yaml).
-absl::StatusOr<GripperModel> ResolveGripper(const std::string& gripper) {
-  std::error_code ec;
-  if (std::filesystem::is_regular_file(gripper, ec) || std::filesystem::is_directory(gripper, ec))
-    return LoadGripper(gripper);
-  const std::string bundled = DataPath("grippers/" + gripper + "/gripper.yaml");
-  if (gripper.find('/') == std::string::npos && std::filesystem::is_regular_file(bundled, ec)) {
-    return LoadGripper(bundled);
-  }
-  return absl::NotFoundError("unknown gripper '" + gripper + "': no such file and no bundled '" +
-                             bundled + "'");
 }
 
 // Verdicts of all `grasps` in order, evaluated on `threads` threads (GraspEvaluator::Evaluate is
@@ -115,7 +101,7 @@ int Run(EvalArgs args) {
                                            std::to_string(args.scenes.size()) + " scenes and " +
                                            std::to_string(args.grasps.size()) + " grasp files)"));
   }
-  absl::StatusOr<GripperModel> gripper = ResolveGripper(args.gripper);
+  absl::StatusOr<GripperModel> gripper = LoadGripperByNameOrPath(args.gripper);
   if (!gripper.ok()) return Fail(gripper.status());
   absl::StatusOr<GraspEvaluator> evaluator = GraspEvaluator::Create(*gripper, args.options);
   if (!evaluator.ok()) return Fail(evaluator.status());

@@ -12,6 +12,7 @@
 #include "absl/strings/str_join.h"
 #include <yaml-cpp/yaml.h>
 
+#include "core/common/data_path.h"
 #include "core/common/status_macros.h"
 #include "core/geometry/mesh_io.h"
 #include "core/gripper/gripper_model_internal.h"
@@ -409,6 +410,17 @@ absl::StatusOr<GripperSpec> ParseGripperYaml(const std::string& yaml_text,
     return absl::InvalidArgumentError(
         absl::StrCat(source, ":", e.mark.line + 1, ":", e.mark.column + 1, ": ", e.msg));
   }
+}
+
+absl::StatusOr<GripperModel> LoadGripperByNameOrPath(const std::string& gripper,
+                                                     const GripperModelOptions& options) {
+  std::error_code ec;
+  if (std::filesystem::exists(gripper, ec) || gripper.find('/') != std::string::npos)
+    return LoadGripper(gripper, options);
+  const std::string shipped = DataPath("grippers/" + gripper + "/gripper.yaml");
+  if (std::filesystem::is_regular_file(shipped, ec)) return LoadGripper(shipped, options);
+  return absl::NotFoundError(absl::StrCat(
+      "unknown gripper '", gripper, "': no such file or folder, and no shipped '", shipped, "'"));
 }
 
 absl::StatusOr<GripperModel> LoadGripper(const std::string& path,

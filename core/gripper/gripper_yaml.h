@@ -29,6 +29,12 @@ absl::StatusOr<GripperSpec> ParseGripperYaml(const std::string& yaml_text,
 absl::StatusOr<GripperModel> LoadGripper(const std::string& path,
                                          const GripperModelOptions& options = {});
 
+/// `gripper` as a YAML file, a folder holding gripper.yaml, or the name of a shipped gripper
+/// (grippers/NAME under DataPath, e.g. "default", "flat_pad"), loaded with LoadGripper.
+/// Errors: kNotFound naming what was looked for, else as LoadGripper.
+absl::StatusOr<GripperModel> LoadGripperByNameOrPath(const std::string& gripper,
+                                                     const GripperModelOptions& options = {});
+
 /// Writes `spec` to `folder` as gripper.yaml plus binary STL meshes, all in G (metres), so that
 /// LoadGripper(folder + "/gripper.yaml") gives the same spec back. Creates the folder.
 absl::Status SaveGripper(const GripperSpec& spec, const std::string& folder);

@@ -324,6 +324,19 @@ TEST(GripperYamlTest, OptionalFieldsTakeTheirDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(spec->contact_allowance, 0.001);
 }
 
+TEST(GripperYamlTest, ShippedGrippersLoadByNameAndUnknownNamesAreNotFound) {
+  const auto by_name = LoadGripperByNameOrPath("flat_pad");
+  const auto by_path = LoadGripperByNameOrPath(SourcePath("grippers/default/gripper.yaml"));
+  const auto unknown = LoadGripperByNameOrPath("vacuum_cup");
+
+  ASSERT_THAT(by_name, IsOk());
+  EXPECT_EQ(by_name->name(), "flat_pad");
+  ASSERT_THAT(by_path, IsOk());
+  EXPECT_EQ(by_path->name(), "default");
+  EXPECT_THAT(unknown, StatusIs(absl::StatusCode::kNotFound,
+                                HasSubstr("unknown gripper 'vacuum_cup': no such file or folder")));
+}
+
 TEST(GripperYamlTest, MissingGripperFileIsNotFoundNamingIt) {
   const ScopedTempDir dir;
 
