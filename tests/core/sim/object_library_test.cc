@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/geometry/triangle_mesh.h"
+#include "core/gripper/gripper_yaml.h"
 #include "tests/core/sim/mesh_oracles.h"
 #include "tests/testing/synthetic.h"
 
@@ -55,6 +56,18 @@ TEST(ObjectLibraryTest, EveryPartFitsTheDefaultGripperOnItsStatedFeature) {
     EXPECT_GE(chord, gripper.min_width()) << info.id;
     EXPECT_LE(chord, gripper.max_width()) << info.id;
   }
+}
+
+TEST(ObjectLibraryTest, EveryPartNamesAShippedGripperWhoseStrokeHoldsItsFeature) {
+  std::set<std::string> used;
+  for (const LibraryObjectInfo& info : ListLibraryObjects()) {
+    const absl::StatusOr<GripperModel> gripper = LoadGripperByNameOrPath(info.gripper);
+    ASSERT_TRUE(gripper.ok()) << info.id << ": " << gripper.status();
+    EXPECT_GE(info.grasp.width, gripper->min_width()) << info.id;
+    EXPECT_LE(info.grasp.width, gripper->max_width()) << info.id;
+    used.insert(info.gripper);
+  }
+  EXPECT_EQ(used, (std::set<std::string>{"default", "flat_pad"}));
 }
 
 TEST(ObjectLibraryTest, MeshesAreDeterministic) {
