@@ -67,6 +67,12 @@ TEST(ModelRegistryTest, RegistrationErrorsNameTheProblem) {
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("finger_positive_body.stl")));
   EXPECT_THAT(registry.Register(files.yaml, extra, false),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("meshes[spare.stl]")));
+  // Planner defaults are checked at registration, not at the first plan.
+  EXPECT_THAT(registry.Register(files.yaml + "planner:\n  max_grapes: 3\n", files.meshes, false),
+              StatusIs(absl::StatusCode::kInvalidArgument,
+                       HasSubstr("field 'planner.max_grapes': unknown planner option")));
+  EXPECT_THAT(registry.Register(files.yaml + "planner:\n  max_grasps: 0\n", files.meshes, false),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("planner.max_grasps")));
   EXPECT_THAT(
       registry.Register(files.yaml, garbage, false),
       StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("meshes[finger_negative_body.stl]")));
