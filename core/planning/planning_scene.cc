@@ -175,7 +175,8 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   int virtual_points = 0;
   if (plane && options.side_completion.enabled) {
     region.sensor_origin = cloud.sensor_origin;
-    const PointCloud walls = CompleteOccludedSides(region, *plane, options.side_completion);
+    const PointCloud walls = CompleteOccludedSides(region, *plane, options.side_completion,
+                                                   /*floor_beyond_extent=*/bin.has_value());
     virtual_points = walls.size();
     if (virtual_points > 0) {
       const int n = cloud.size();

@@ -11,7 +11,7 @@
 namespace fitgrasp {
 
 PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
-                                 const SideCompletionOptions& options) {
+                                 const SideCompletionOptions& options, bool floor_beyond_extent) {
   PointCloud out;
   out.frame_id = cloud.frame_id;
   if (!options.enabled || cloud.size() == 0 || !cloud.has_normals()) return out;
@@ -38,6 +38,14 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     u_max = std::max(u_max, p.dot(u));
     v_min = std::min(v_min, p.dot(v));
     v_max = std::max(v_max, p.dot(v));
+  }
+  if (floor_beyond_extent) {
+    // Room for the look-ahead past the outermost points: what lies there is floor.
+    const double margin = (options.look_ahead_cells + 1) * cell;
+    u_min -= margin;
+    v_min -= margin;
+    u_max += margin;
+    v_max += margin;
   }
   const int nu = static_cast<int>((u_max - u_min) / cell) + 1;
   const int nv = static_cast<int>((v_max - v_min) / cell) + 1;
@@ -118,27 +126,103 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
       edges.push_back({i, Eigen::Vector2d(p.dot(u), p.dot(v)), out_sum.normalized(), h, low});
     }
   }
-  // Each edge cell's position: its top-face point farthest out (the highest point of a flat
-  // face lies anywhere in the cell).
+  // Face points per cell (CSR): the points of a cell within min_step of its top, the top face
+  // there. Boundary points are found among them at the cloud's own resolution.
+  std::vector<int> cell_start(top.size() + 1, 0), face;
+  std::vector<size_t> cell_index(static_cast<size_t>(cloud.size()), top.size());
   for (int i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d p = cloud.points.col(i);
     const double h = up.dot(p) + offset;
     if (h < options.min_step) continue;
     const size_t k = cell_of(p);
-    if (edge_of[k] < 0 || std::abs(h - height[k]) > options.min_step) continue;
-    Edge& e = edges[static_cast<size_t>(edge_of[k])];
-    const Eigen::Vector2d q(p.dot(u), p.dot(v));
-    if (q.dot(e.out) > e.position.dot(e.out)) e.position = q;
+    if (std::abs(h - height[k]) > options.min_step) continue;
+    cell_index[static_cast<size_t>(i)] = k;
+    ++cell_start[k + 1];
   }
-  // Pass 2: each edge's wall lies on the line fitted through the edge points around it (grid
-  // steps would make a slanted edge a staircase with normals 45° off), moved out by
-  // edge_offset (the last point seen on a top face lies inside its true edge), normal
-  // perpendicular to that line, toward the cliff. A corner (no dominant direction) keeps the
-  // cliff direction.
+  for (size_t k = 0; k < top.size(); ++k) cell_start[k + 1] += cell_start[k];
+  face.resize(static_cast<size_t>(cell_start.back()));
+  {
+    std::vector<int> fill(cell_start.begin(), cell_start.end() - 1);
+    for (int i = 0; i < cloud.size(); ++i) {
+      const size_t k = cell_index[static_cast<size_t>(i)];
+      if (k < top.size()) face[static_cast<size_t>(fill[k]++)] = i;
+    }
+  }
+  auto uv = [&](int i) {
+    const Eigen::Vector3d p = cloud.points.col(i);
+    return Eigen::Vector2d(p.dot(u), p.dot(v));
+  };
+  // Calls f(j) for the face points in the cells within `reach` cells of cell (a, b).
+  auto for_face_near = [&](int a, int b, int reach, auto&& f) {
+    for (int b2 = std::max(0, b - reach); b2 <= std::min(nv - 1, b + reach); ++b2) {
+      for (int a2 = std::max(0, a - reach); a2 <= std::min(nu - 1, a + reach); ++a2) {
+        const size_t k2 =
+            static_cast<size_t>(b2) * static_cast<size_t>(nu) + static_cast<size_t>(a2);
+        for (int s2 = cell_start[k2]; s2 < cell_start[k2 + 1]; ++s2)
+          f(face[static_cast<size_t>(s2)]);
+      }
+    }
+  };
+  // Boundary points: face points of edge cells whose face neighbours within boundary_radius
+  // leave a gap of at least 90° toward the cliff (as PCL's BoundaryEstimation), outward along
+  // the gap's bisector. One per grid cell would space a wall's columns 2 mm and its normal would
+  // follow a few jittery points; a hex's walls came out with normals every 10°, not every 60°.
+  struct Boundary {
+    Eigen::Vector2d position, out;
+    double high, low;
+  };
+  std::vector<Boundary> boundary;
+  std::vector<int> boundary_start(top.size() + 1, 0);
+  const int near_cells = std::max(1, static_cast<int>(std::ceil(options.boundary_radius / cell)));
+  std::vector<double> angles;
+  for (size_t k = 0; k < top.size(); ++k) {
+    boundary_start[k] = static_cast<int>(boundary.size());
+    if (edge_of[k] < 0) continue;
+    const Edge& e = edges[static_cast<size_t>(edge_of[k])];
+    const int a = static_cast<int>(k % static_cast<size_t>(nu));
+    const int b = static_cast<int>(k / static_cast<size_t>(nu));
+    for (int s2 = cell_start[k]; s2 < cell_start[k + 1]; ++s2) {
+      const int i = face[static_cast<size_t>(s2)];
+      const Eigen::Vector2d q = uv(i);
+      const double hq = up.dot(cloud.points.col(i)) + offset;
+      angles.clear();
+      for_face_near(a, b, near_cells, [&](int j) {
+        if (j == i) return;
+        const Eigen::Vector2d d = uv(j) - q;
+        const double hj = up.dot(cloud.points.col(j)) + offset;
+        if (d.squaredNorm() > options.boundary_radius * options.boundary_radius ||
+            std::abs(hj - hq) > options.min_step) {
+          return;
+        }
+        angles.push_back(std::atan2(d.y(), d.x()));
+      });
+      if (angles.size() < 3) continue;  // Isolated: noise, not a face.
+      std::sort(angles.begin(), angles.end());
+      double gap = angles.front() + 2.0 * std::numbers::pi - angles.back();
+      double middle = angles.back() + 0.5 * gap;
+      for (size_t m = 1; m < angles.size(); ++m) {
+        if (angles[m] - angles[m - 1] > gap) {
+          gap = angles[m] - angles[m - 1];
+          middle = angles[m - 1] + 0.5 * gap;
+        }
+      }
+      if (gap < 0.5 * std::numbers::pi) continue;
+      const Eigen::Vector2d outward(std::cos(middle), std::sin(middle));
+      if (outward.dot(e.out) < 0.0) continue;  // A gap away from this cell's cliff.
+      boundary.push_back({q, outward, hq, e.low});
+    }
+  }
+  boundary_start[top.size()] = static_cast<int>(boundary.size());
+  // Pass 2: each boundary point's wall lies on the line fitted through the boundary points
+  // around it facing about the same way (grid steps would make a slanted edge a staircase),
+  // moved out by edge_offset (the last point seen on a top face lies inside its true edge),
+  // normal perpendicular to that line, toward the cliff. A corner (no dominant direction)
+  // keeps the gap's direction.
   const int reach = std::max(1, static_cast<int>(std::ceil(options.edge_fit_radius / cell)));
+  const double cos_same_side = std::cos(options.max_edge_turn);
   std::vector<Eigen::Vector3d> points, normals;
   std::vector<int32_t> labels;
-  for (const Edge& e : edges) {
+  for (const Boundary& e : boundary) {
     const int a = std::clamp(static_cast<int>((e.position.x() - u_min) / cell), 0, nu - 1);
     const int b = std::clamp(static_cast<int>((e.position.y() - v_min) / cell), 0, nv - 1);
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
@@ -146,16 +230,17 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     int n = 0;
     for (int b2 = std::max(0, b - reach); b2 <= std::min(nv - 1, b + reach); ++b2) {
       for (int a2 = std::max(0, a - reach); a2 <= std::min(nu - 1, a + reach); ++a2) {
-        const int j =
-            edge_of[static_cast<size_t>(b2) * static_cast<size_t>(nu) + static_cast<size_t>(a2)];
-        if (j < 0) continue;
-        const Edge& f = edges[static_cast<size_t>(j)];
-        if (f.out.dot(e.out) < 0.0) continue;  // The other side of a thin part.
-        const Eigen::Vector2d d = f.position - e.position;
-        if (d.norm() > options.edge_fit_radius) continue;
-        sum += d;
-        outer += d * d.transpose();
-        ++n;
+        const size_t k2 =
+            static_cast<size_t>(b2) * static_cast<size_t>(nu) + static_cast<size_t>(a2);
+        for (int j = boundary_start[k2]; j < boundary_start[k2 + 1]; ++j) {
+          const Boundary& f = boundary[static_cast<size_t>(j)];
+          if (f.out.dot(e.out) < cos_same_side) continue;  // Another side, or a thin part's back.
+          const Eigen::Vector2d d = f.position - e.position;
+          if (d.norm() > options.edge_fit_radius) continue;
+          sum += d;
+          outer += d * d.transpose();
+          ++n;
+        }
       }
     }
     Eigen::Vector2d normal = e.out;
@@ -174,7 +259,8 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     position += options.edge_offset * normal;
     const Eigen::Vector3d out_dir = normal.x() * u + normal.y() * v;
     const Eigen::Vector3d base = position.x() * u + position.y() * v - offset * up;
-    for (double z = e.high - options.spacing; z > e.low; z -= options.spacing) {
+    // Down to just above the lower level (a point on it belongs to that level).
+    for (double z = e.high - options.spacing; z > e.low + 1e-6; z -= options.spacing) {
       points.push_back(base + z * up);
       normals.push_back(out_dir);
       labels.push_back(kVirtualPointLabel);

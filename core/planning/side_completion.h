@@ -28,6 +28,12 @@ struct SideCompletionOptions {
   int look_ahead_cells = 4;
   /// A wall lies on the line fitted through the edge points within this radius, metres.
   double edge_fit_radius = 0.004;
+  /// A face point is on the boundary when its face neighbours within this radius leave a gap
+  /// of at least 90°, metres (about twice the point spacing).
+  double boundary_radius = 0.003;
+  /// Boundary points whose outward directions differ by more than this belong to different
+  /// sides (a hex's sides turn 60°), radians.
+  double max_edge_turn = std::numbers::pi / 4.0;  // 45°
   /// ... moved out by this much, metres: the last point seen on a top face lies about half a
   /// sample spacing inside its edge.
   double edge_offset = 0.0005;
@@ -42,8 +48,12 @@ inline constexpr int32_t kVirtualPointLabel = -2;
 /// above a drop of at least min_step, adds virtual points down the hidden side to the lower
 /// level (the floor when nothing lower is seen), normals horizontal and outward. Input: points
 /// with normals in C; `plane` the support plane (its normal is taken toward the sensor origin,
-/// default the frame origin). Returns only the virtual points (label kVirtualPointLabel).
+/// default the frame origin). `floor_beyond_extent`: the cloud holds no support-plane points
+/// (a bin's contents, cut above its floor), so what lies past its outermost points is floor;
+/// otherwise edges within the look-ahead of the cloud's border get no wall (what lies past a
+/// cut cloud is unknown). Returns only the virtual points (label kVirtualPointLabel).
 PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
-                                 const SideCompletionOptions& options = {});
+                                 const SideCompletionOptions& options = {},
+                                 bool floor_beyond_extent = false);
 
 }  // namespace fitgrasp

@@ -1,10 +1,13 @@
 #include "core/planning/side_completion.h"
 
+#include <array>
+#include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "core/geometry/mesh_primitives.h"
+#include "core/geometry/voxel_filter.h"
 #include "tests/testing/synthetic.h"
 
 namespace fitgrasp {
@@ -114,6 +117,97 @@ TEST(SideCompletionTest, SlantedFacesGetWallsOnTheirPlanesWithTheirNormals) {
   // within 1 mm of their face and within 10° of its normal.
   EXPECT_GT(on_plane, 0.9 * on_face);
   EXPECT_GT(aligned, 0.9 * on_face);
+}
+
+// Only the top face of a block (what a bin's region holds once cut above its floor): every edge
+// lies on the cloud's border.
+PointCloud TopFaceOnly(const Eigen::Vector3d& half, double yaw) {
+  const PointCloud all = SeenFromAbove(half, yaw);
+  std::vector<Eigen::Vector3d> p, n;
+  for (int i = 0; i < all.size(); ++i) {
+    if (all.points(2, i) > 0.499) continue;  // The floor.
+    p.push_back(all.points.col(i));
+    n.push_back(all.normals.col(i));
+  }
+  return testing::CloudFrom(p, n);
+}
+
+TEST(SideCompletionTest, BinContentsWithoutFloorPointsGetWallsOnEverySide) {
+  const Eigen::Vector3d half(0.010, 0.015, 0.006);
+
+  const PointCloud walls =
+      CompleteOccludedSides(TopFaceOnly(half, 0.0), Floor(), kOn, /*floor_beyond_extent=*/true);
+  const PointCloud cut = CompleteOccludedSides(TopFaceOnly(half, 0.0), Floor(), kOn);
+
+  // Wall points per side: +x, −x, +y, −y.
+  auto per_side = [&](const PointCloud& w) {
+    std::array<int, 4> count = {0, 0, 0, 0};
+    for (int i = 0; i < w.size(); ++i) {
+      const Eigen::Vector3d nrm = w.normals.col(i);
+      count[std::abs(nrm.x()) > std::abs(nrm.y()) ? (nrm.x() > 0 ? 0 : 1)
+                                                  : (nrm.y() > 0 ? 2 : 3)] += 1;
+    }
+    return count;
+  };
+  for (int side : per_side(walls)) EXPECT_GT(side, 50);
+  // Without the flag the border is where the cloud was cut: nothing is known beyond it.
+  EXPECT_EQ(cut.size(), 0);
+}
+
+// A hexagonal prism's top face (`across_flats`, turned `yaw`) as the simulator's clouds hold
+// it: camera pixels 0.75 mm apart, thinned on a 1.5 mm voxel grid; no floor points.
+PointCloud HexTopFace(double across_flats, double yaw, double top_z) {
+  const double r = 0.5 * across_flats / std::cos(std::numbers::pi / 6.0);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -r; x <= r; x += 0.00075) {
+    for (double y = -r; y <= r; y += 0.00075) {
+      bool inside = true;
+      for (int side = 0; side < 6; ++side) {
+        const double a = yaw + side * std::numbers::pi / 3.0;
+        inside = inside && x * std::cos(a) + y * std::sin(a) <= 0.5 * across_flats;
+      }
+      if (!inside) continue;
+      p.emplace_back(x, y, top_z);
+      n.push_back(-Eigen::Vector3d::UnitZ());
+    }
+  }
+  return VoxelThin(testing::CloudFrom(p, n), 0.0015);
+}
+
+TEST(SideCompletionTest, HexPrismWallsFollowItsSixSides) {
+  // A 17 mm hex standoff standing 30 mm tall: the flat pads close on two opposite sides, and
+  // walls whose normals wander between the sides tilt the pads into the corners.
+  const double af = 0.017, yaw = 0.2;
+  const PointCloud walls = CompleteOccludedSides(HexTopFace(af, yaw, 0.470), Floor(), kOn,
+                                                 /*floor_beyond_extent=*/true);
+
+  ASSERT_GT(walls.size(), 200);
+  int away_from_corners = 0, aligned = 0, on_plane = 0;
+  for (int i = 0; i < walls.size(); ++i) {
+    const Eigen::Vector2d q = walls.points.col(i).head<2>();
+    // The side the point is on: the one it lies farthest out along.
+    int side = 0;
+    double farthest = -1.0;
+    for (int s2 = 0; s2 < 6; ++s2) {
+      const double a = yaw + s2 * std::numbers::pi / 3.0;
+      const double d = q.dot(Eigen::Vector2d(std::cos(a), std::sin(a)));
+      if (d > farthest) {
+        farthest = d;
+        side = s2;
+      }
+    }
+    const double a = yaw + side * std::numbers::pi / 3.0;
+    const Eigen::Vector2d normal(std::cos(a), std::sin(a));
+    const double along = q.dot(Eigen::Vector2d(-normal.y(), normal.x()));
+    if (std::abs(along) > 0.5 * af * std::tan(std::numbers::pi / 6.0) - 0.002) continue;
+    ++away_from_corners;
+    aligned +=
+        walls.normals.col(i).head<2>().dot(normal) > std::cos(10.0 * std::numbers::pi / 180.0);
+    on_plane += std::abs(farthest - 0.5 * af) < 0.001;
+  }
+  ASSERT_GT(away_from_corners, 100);
+  EXPECT_GT(aligned, 0.9 * away_from_corners);
+  EXPECT_GT(on_plane, 0.9 * away_from_corners);
 }
 
 TEST(SideCompletionTest, RoundShaftGetsNoPointInsideIt) {
