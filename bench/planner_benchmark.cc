@@ -31,7 +31,8 @@
 namespace fitgrasp {
 namespace {
 
-// Benchmark constants: changing any of them changes what the figures mean (bench/README.md).
+// Benchmark constants: changing any of them changes what the figures mean (docs/planner.md,
+// "Measured").
 
 /// Part, scene seed and plan seed of BM_PlanSingleObject. keyed_shaft_d18_l90 alone, scene seed
 /// 11 (the seed bench/single_object_eval.sh uses): `fitgrasp plan --scene` finds 10 grasps on it.
@@ -158,6 +159,21 @@ void BM_PlanSingleObject(benchmark::State& state) {
   PlanLoop(state, *scene);
 }
 BENCHMARK(BM_PlanSingleObject)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The same with finger seating (PlannerOptions::seat_fingers, which the flat-pad gripper turns
+// on), to read its cost as a ratio measured in the same run.
+void BM_PlanSingleObjectSeated(benchmark::State& state) {
+  const absl::StatusOr<BenchScene>& scene = SingleObjectScene();
+  if (!scene.ok()) {
+    state.SkipWithError(std::string(scene.status().message()).c_str());
+    return;
+  }
+  state.SetLabel(kSingleObjectPart);
+  BenchScene seated = *scene;
+  seated.request.options.seat_fingers = true;
+  PlanLoop(state, seated);
+}
+BENCHMARK(BM_PlanSingleObjectSeated)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Scene preparation alone (what every plan pays before its first ISF run), split by stage.
 void BM_PrepareSingleObject(benchmark::State& state) {

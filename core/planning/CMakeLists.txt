@@ -4,6 +4,7 @@ fitgrasp_add_library(fitgrasp_planning
     baseline_explorer.cc
     bin_model.cc
     explorer.cc
+    finger_seating.cc
     grasp_collision_checker.cc
     grasp_planner.cc
     planner_overrides.cc

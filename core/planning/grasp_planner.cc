@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 
 #include "core/common/status_macros.h"
+#include "core/planning/finger_seating.h"
 
 namespace fitgrasp {
 namespace {
@@ -86,6 +87,11 @@ SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolum
   }
   if (fit.ok() && fit->ok() && o.max_floor_lift > 0.0 && scene.support_plane()) {
     fit = LiftClearOfFloor(gripper, scene, *fit, o);
+  }
+  if (fit.ok() && fit->ok() && o.seat_fingers) {
+    FingerSeatingOptions seating;
+    seating.noise = scene.floor_noise();
+    fit = SeatFingers(gripper, scene.pyramid(), *fit, o.isf, seating);
   }
   if (!fit.ok() || !fit->ok()) {
     e.reason = fit.ok() ? absl::StrCat("isf:", IsfOutcomeName(fit->outcome)) : "isf:error";

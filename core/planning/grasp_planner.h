@@ -62,6 +62,12 @@ struct PlannerOptions {
   /// three of its points and failed the approach check (flat pads beside a 16 mm square bar).
   double floor_clearance_sigmas = 0.0;
   double max_floor_lift = 0.006;  ///< Metres; 0 disables the lift.
+  /// Move each finger out to where it touches the surface after fitting (SeatFingers). Off by
+  /// default: the flat-pad gripper turns it on (its pads sink into round parts: a 20 mm
+  /// spacer gave 7 grasps, none passing, without it; 6 of 6 pass with it). For the groove
+  /// gripper it changed little (83 of 91 pass against 80 of 90) and made BM_PlanSingleObject
+  /// take 66 ISF runs instead of 37 (more duplicates on the way to 10 grasps).
+  bool seat_fingers = false;
   FreeRotationOptions free_rotation = {};
   /// The contact allowance of the collision test grows to this many times the fit's
   /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a

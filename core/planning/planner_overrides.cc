@@ -85,6 +85,8 @@ const std::vector<Entry>& Entries() {
                     "stiffness ratio below which a rotation counts as free"),
       FITGRASP_REAL("free_rotation_error_growth", free_rotation.max_error_growth, 1.0, 100.0,
                     "largest fit-error growth accepted when turning a free rotation"),
+      FITGRASP_FLAG("seat_fingers", seat_fingers,
+                    "move each finger out to where it touches the surface after fitting (0/1)"),
       FITGRASP_FLAG("approach_from_support", approach_from_support,
                     "approach along the bin's down axis or into the table plane (0/1)"),
       FITGRASP_FLAG("align_free_rotation", align_free_rotation,

@@ -38,3 +38,4 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   side_completion: 1        # prismatic parts: their hidden vertical sides are the grasp faces
   seed_centre_steps: 3      # start the open jaws around a small part's middle
   floor_clearance_sigmas: 3 # the pads reach down beside flat parts: stay above the floor noise
+  seat_fingers: 1           # a plane pad on a round part sinks in when fitted: seat it on contact
