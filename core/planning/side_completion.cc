@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -214,20 +215,25 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
   }
   boundary_start[top.size()] = static_cast<int>(boundary.size());
   // Pass 2: each boundary point's wall lies on the line fitted through the boundary points
-  // around it facing about the same way (grid steps would make a slanted edge a staircase),
-  // moved out by edge_offset (the last point seen on a top face lies inside its true edge),
-  // normal perpendicular to that line, toward the cliff. A corner (no dominant direction)
-  // keeps the gap's direction.
-  const int reach = std::max(1, static_cast<int>(std::ceil(options.edge_fit_radius / cell)));
+  // around it facing about the same way (grid steps would make a slanted edge a staircase):
+  // those within long_edge_fit_radius when they lie on a line within max_line_rms, else those
+  // within edge_fit_radius. It is moved out by edge_offset (the last point seen on a top face
+  // lies inside its true edge), normal perpendicular to that line, toward the cliff. A corner
+  // (no dominant direction) keeps the gap's direction.
   const double cos_same_side = std::cos(options.max_edge_turn);
   std::vector<Eigen::Vector3d> points, normals;
   std::vector<int32_t> labels;
-  for (const Boundary& e : boundary) {
+  struct Line {
+    Eigen::Vector2d normal, position;
+  };
+  // The line through the boundary points facing about the same way as `e` within `radius`,
+  // if they lie on one within max_line_rms.
+  std::vector<Eigen::Vector2d> near;  // Neighbours' positions relative to the edge point's.
+  auto fit_line = [&](const Boundary& e, double radius) -> std::optional<Line> {
+    const int reach = std::max(1, static_cast<int>(std::ceil(radius / cell)));
     const int a = std::clamp(static_cast<int>((e.position.x() - u_min) / cell), 0, nu - 1);
     const int b = std::clamp(static_cast<int>((e.position.y() - v_min) / cell), 0, nv - 1);
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
-    int n = 0;
+    near.clear();
     for (int b2 = std::max(0, b - reach); b2 <= std::min(nv - 1, b + reach); ++b2) {
       for (int a2 = std::max(0, a - reach); a2 <= std::min(nu - 1, a + reach); ++a2) {
         const size_t k2 =
@@ -236,26 +242,39 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
           const Boundary& f = boundary[static_cast<size_t>(j)];
           if (f.out.dot(e.out) < cos_same_side) continue;  // Another side, or a thin part's back.
           const Eigen::Vector2d d = f.position - e.position;
-          if (d.norm() > options.edge_fit_radius) continue;
-          sum += d;
-          outer += d * d.transpose();
-          ++n;
+          if (d.norm() <= radius) near.push_back(d);
         }
       }
     }
-    Eigen::Vector2d normal = e.out;
-    Eigen::Vector2d position = e.position;
-    if (n >= 3) {
-      const Eigen::Vector2d mean = sum / n;
-      const Eigen::Matrix2d covariance = outer / n - mean * mean.transpose();
-      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance);
-      if (eig.eigenvalues()[1] > 4.0 * eig.eigenvalues()[0]) {  // A line, not a corner.
-        normal = eig.eigenvectors().col(0);
-        if (normal.dot(e.out) < 0.0) normal = -normal;
-        // Onto the fitted line (through the neighbours' mean).
-        position = e.position + (mean.dot(normal)) * normal;
-      }
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
+    for (const Eigen::Vector2d& d : near) {
+      sum += d;
+      outer += d * d.transpose();
     }
+    const int n = static_cast<int>(near.size());
+    if (n < 3) return std::nullopt;
+    const Eigen::Vector2d mean = sum / n;
+    const Eigen::Matrix2d covariance = outer / n - mean * mean.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance);
+    if (!(eig.eigenvalues()[1] > 4.0 * eig.eigenvalues()[0])) return std::nullopt;  // A corner.
+    const double rms = std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
+    Line line;
+    line.normal = eig.eigenvectors().col(0);
+    if (line.normal.dot(e.out) < 0.0) line.normal = -line.normal;
+    line.position = mean;
+    if (rms > options.max_line_rms) return std::nullopt;
+    // The edge point onto the fitted line.
+    line.position = e.position + line.position.dot(line.normal) * line.normal;
+    return line;
+  };
+  for (const Boundary& e : boundary) {
+    // A long straight edge gets its direction from its whole length; a short or curved one
+    // from the points next to it.
+    std::optional<Line> line = fit_line(e, options.long_edge_fit_radius);
+    if (!line) line = fit_line(e, options.edge_fit_radius);
+    const Eigen::Vector2d normal = line ? line->normal : e.out;
+    Eigen::Vector2d position = line ? line->position : e.position;
     position += options.edge_offset * normal;
     const Eigen::Vector3d out_dir = normal.x() * u + normal.y() * v;
     const Eigen::Vector3d base = position.x() * u + position.y() * v - offset * up;

@@ -26,14 +26,20 @@ struct SideCompletionOptions {
   /// floor when none is seen). The cell right beyond must be empty or at least min_step lower:
   /// a cliff, not a curved surface falling away.
   int look_ahead_cells = 4;
-  /// A wall lies on the line fitted through the edge points within this radius, metres.
-  double edge_fit_radius = 0.004;
   /// A face point is on the boundary when its face neighbours within this radius leave a gap
   /// of at least 90°, metres (about twice the point spacing).
   double boundary_radius = 0.003;
   /// Boundary points whose outward directions differ by more than this belong to different
   /// sides (a hex's sides turn 60°), radians.
   double max_edge_turn = std::numbers::pi / 4.0;  // 45°
+  /// A wall lies on the line fitted through the boundary points (facing the same side) within
+  /// this radius, metres.
+  double edge_fit_radius = 0.004;
+  /// ... or within this radius when those lie on a line within max_line_rms, metres: a wall
+  /// along a straight edge then takes its direction from the edge's length, not from the few
+  /// jittery points next to it (a square tube's side walls were off by up to ±20°).
+  double long_edge_fit_radius = 0.010;
+  double max_line_rms = 0.0006;  ///< Metres.
   /// ... moved out by this much, metres: the last point seen on a top face lies about half a
   /// sample spacing inside its edge.
   double edge_offset = 0.0005;

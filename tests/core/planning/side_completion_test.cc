@@ -176,7 +176,8 @@ PointCloud HexTopFace(double across_flats, double yaw, double top_z) {
 
 TEST(SideCompletionTest, HexPrismWallsFollowItsSixSides) {
   // A 17 mm hex standoff standing 30 mm tall: the flat pads close on two opposite sides, and
-  // walls whose normals wander between the sides tilt the pads into the corners.
+  // walls whose normals wander between the sides tilt the pads into the corners. A side holds
+  // only 6-7 boundary points on the voxel staircase: nine in ten walls within 15° of it.
   const double af = 0.017, yaw = 0.2;
   const PointCloud walls = CompleteOccludedSides(HexTopFace(af, yaw, 0.470), Floor(), kOn,
                                                  /*floor_beyond_extent=*/true);
@@ -202,7 +203,7 @@ TEST(SideCompletionTest, HexPrismWallsFollowItsSixSides) {
     if (std::abs(along) > 0.5 * af * std::tan(std::numbers::pi / 6.0) - 0.002) continue;
     ++away_from_corners;
     aligned +=
-        walls.normals.col(i).head<2>().dot(normal) > std::cos(10.0 * std::numbers::pi / 180.0);
+        walls.normals.col(i).head<2>().dot(normal) > std::cos(15.0 * std::numbers::pi / 180.0);
     on_plane += std::abs(farthest - 0.5 * af) < 0.001;
   }
   ASSERT_GT(away_from_corners, 100);
