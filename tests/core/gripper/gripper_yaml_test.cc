@@ -128,7 +128,7 @@ TEST(GripperYamlTest, FlatPadGripperLoadsFromItsFolderWithItsPlannerDefaults) {
       EXPECT_NEAR(pad.vertices(1, v), side * 0.010, 1e-7);
   }
   const auto& defaults = model->spec().planner_defaults;
-  ASSERT_EQ(defaults.size(), 4u);
+  ASSERT_EQ(defaults.size(), 5u);
   EXPECT_EQ(defaults[0].name, "side_completion");
   EXPECT_DOUBLE_EQ(defaults[0].value, 1.0);
   EXPECT_THAT(defaults[0].where, HasSubstr("grippers/flat_pad/gripper.yaml:"));
