@@ -207,4 +207,14 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
   return result;
 }
 
+IsfResult RescoreMovedFit(const GripperModel& gripper, const ScenePyramid& scene,
+                          const IsfResult& fit, const Eigen::Isometry3d& X_CG, double width,
+                          const IsfOptions& options) {
+  IsfResult moved = EvaluateFit(gripper, scene, X_CG, width, options);
+  moved.iterations_per_level = fit.iterations_per_level;
+  moved.total_iterations = fit.total_iterations;
+  moved.ipfo_rounds = fit.ipfo_rounds;
+  return moved;
+}
+
 }  // namespace fitgrasp

@@ -79,4 +79,10 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
 IsfResult EvaluateFit(const GripperModel& gripper, const ScenePyramid& scene,
                       const Eigen::Isometry3d& X_CG, double width, const IsfOptions& options = {});
 
+/// `fit` moved to X_CG and `width` and scored there (EvaluateFit), with fit's iteration counts
+/// (the work that led there). Check ok(): the new pose may have no usable pairs.
+IsfResult RescoreMovedFit(const GripperModel& gripper, const ScenePyramid& scene,
+                          const IsfResult& fit, const Eigen::Isometry3d& X_CG, double width,
+                          const IsfOptions& options = {});
+
 }  // namespace fitgrasp

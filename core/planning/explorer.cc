@@ -48,22 +48,39 @@ Eigen::Isometry3d SampleSeedPose(const Eigen::Vector3d& anchor_C, const SeedPose
   return X;
 }
 
+namespace {
+
+// Count, sum and sum of outer products of the offsets from `anchor` of `points` within `radius`.
+struct Moments {
+  int n = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
+};
+
+Moments NeighbourhoodMoments(const Eigen::Matrix3Xd& points, const Eigen::Vector3d& anchor,
+                             double radius, bool with_outer) {
+  const double r2 = radius * radius;
+  Moments m;
+  for (Eigen::Index i = 0; i < points.cols(); ++i) {
+    const Eigen::Vector3d d = points.col(i) - anchor;
+    if (d.squaredNorm() > r2) continue;
+    m.sum += d;
+    if (with_outer) m.outer += d * d.transpose();
+    ++m.n;
+  }
+  return m;
+}
+
+}  // namespace
+
 Eigen::Vector3d CentreAcrossApproach(const Eigen::Matrix3Xd& points, const Eigen::Vector3d& p,
                                      const Eigen::Vector3d& approach_C, double radius, int steps) {
   const Eigen::Vector3d a = approach_C.normalized();
-  const double r2 = radius * radius;
   Eigen::Vector3d centre = p;
   for (int step = 0; step < steps; ++step) {
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    int n = 0;
-    for (Eigen::Index i = 0; i < points.cols(); ++i) {
-      const Eigen::Vector3d d = points.col(i) - centre;
-      if (d.squaredNorm() > r2) continue;
-      sum += d;
-      ++n;
-    }
-    if (n < 10) break;
-    const Eigen::Vector3d shift = sum / n;
+    const Moments m = NeighbourhoodMoments(points, centre, radius, /*with_outer=*/false);
+    if (m.n < 10) break;
+    const Eigen::Vector3d shift = m.sum / m.n;
     centre += shift - shift.dot(a) * a;
   }
   return centre;
@@ -71,20 +88,10 @@ Eigen::Vector3d CentreAcrossApproach(const Eigen::Matrix3Xd& points, const Eigen
 
 std::optional<Eigen::Vector3d> PrincipalAxis(const Eigen::Matrix3Xd& points,
                                              const Eigen::Vector3d& anchor, double radius) {
-  const double r2 = radius * radius;
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();
-  int n = 0;
-  for (Eigen::Index i = 0; i < points.cols(); ++i) {
-    const Eigen::Vector3d d = points.col(i) - anchor;
-    if (d.squaredNorm() > r2) continue;
-    sum += d;
-    outer += d * d.transpose();
-    ++n;
-  }
-  if (n < 10) return std::nullopt;
-  const Eigen::Vector3d mean = sum / n;
-  const Eigen::Matrix3d covariance = outer / n - mean * mean.transpose();
+  const Moments m = NeighbourhoodMoments(points, anchor, radius, /*with_outer=*/true);
+  if (m.n < 10) return std::nullopt;
+  const Eigen::Vector3d mean = m.sum / m.n;
+  const Eigen::Matrix3d covariance = m.outer / m.n - mean * mean.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);
   const Eigen::Vector3d values = eig.eigenvalues();  // Ascending.
   if (!(values[2] > 2.0 * values[1])) return std::nullopt;

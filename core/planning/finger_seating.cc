@@ -52,12 +52,9 @@ absl::StatusOr<IsfResult> SeatFingers(const GripperModel& gripper, const ScenePy
   Eigen::Isometry3d X_CG = fit.X_CG;
   X_CG.translation() += (0.5 * (out[1] - out[0])) * fit.X_CG.linear().col(1);
   IsfResult seated =
-      EvaluateFit(gripper, scene, X_CG, std::min(width, gripper.max_width()), isf_options);
+      RescoreMovedFit(gripper, scene, fit, X_CG, std::min(width, gripper.max_width()), isf_options);
   if (!seated.ok()) return fit;
   seated.width_at_limit = width > gripper.max_width();
-  seated.iterations_per_level = fit.iterations_per_level;
-  seated.total_iterations = fit.total_iterations;
-  seated.ipfo_rounds = fit.ipfo_rounds;
   return seated;
 }
 

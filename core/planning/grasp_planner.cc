@@ -69,12 +69,8 @@ absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const Pl
   if (rise < 0.2 || deficit / rise > o.max_floor_lift) return fit;
   Eigen::Isometry3d lifted = fit.X_CG;
   lifted.translation() -= (deficit / rise) * z;
-  IsfResult scored = EvaluateFit(gripper, scene.pyramid(), lifted, fit.width, o.isf);
-  if (!scored.ok()) return fit;
-  scored.iterations_per_level = fit.iterations_per_level;
-  scored.total_iterations = fit.total_iterations;
-  scored.ipfo_rounds = fit.ipfo_rounds;
-  return scored;
+  IsfResult scored = RescoreMovedFit(gripper, scene.pyramid(), fit, lifted, fit.width, o.isf);
+  return scored.ok() ? scored : fit;
 }
 
 SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolume& collision,

@@ -76,10 +76,8 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
   // least min_step lower); the wall goes down to the highest level seen within the look-ahead
   // (the floor when none is seen). The grid directions only tell which way is out.
   struct Edge {
-    int top;                   // Cloud index of the cell's highest point.
-    Eigen::Vector2d position;  // (u, v) of that point.
-    Eigen::Vector2d out;       // Sum of the cliff directions.
-    double high, low;          // Wall from `high` down to `low` (heights above the plane).
+    Eigen::Vector2d out;  // Sum of the cliff directions.
+    double low;           // The walls below the cell go down to this height above the plane.
   };
   std::vector<Edge> edges;
   std::vector<int> edge_of(top.size(), -1);
@@ -122,9 +120,8 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
         low = std::min(low, level);
       }
       if (out_sum.squaredNorm() < 0.5) continue;  // No cliff, or two opposite ones cancel.
-      const Eigen::Vector3d p = cloud.points.col(i);
       edge_of[k] = static_cast<int>(edges.size());
-      edges.push_back({i, Eigen::Vector2d(p.dot(u), p.dot(v)), out_sum.normalized(), h, low});
+      edges.push_back({out_sum.normalized(), low});
     }
   }
   // Face points per cell (CSR): the points of a cell within min_step of its top, the top face
@@ -153,14 +150,11 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     const Eigen::Vector3d p = cloud.points.col(i);
     return Eigen::Vector2d(p.dot(u), p.dot(v));
   };
-  // Calls f(j) for the face points in the cells within `reach` cells of cell (a, b).
-  auto for_face_near = [&](int a, int b, int reach, auto&& f) {
+  // Calls f(k) for the cells within `reach` cells of cell (a, b).
+  auto for_cells_near = [&](int a, int b, int reach, auto&& f) {
     for (int b2 = std::max(0, b - reach); b2 <= std::min(nv - 1, b + reach); ++b2) {
       for (int a2 = std::max(0, a - reach); a2 <= std::min(nu - 1, a + reach); ++a2) {
-        const size_t k2 =
-            static_cast<size_t>(b2) * static_cast<size_t>(nu) + static_cast<size_t>(a2);
-        for (int s2 = cell_start[k2]; s2 < cell_start[k2 + 1]; ++s2)
-          f(face[static_cast<size_t>(s2)]);
+        f(static_cast<size_t>(b2) * static_cast<size_t>(nu) + static_cast<size_t>(a2));
       }
     }
   };
@@ -187,15 +181,18 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
       const Eigen::Vector2d q = uv(i);
       const double hq = up.dot(cloud.points.col(i)) + offset;
       angles.clear();
-      for_face_near(a, b, near_cells, [&](int j) {
-        if (j == i) return;
-        const Eigen::Vector2d d = uv(j) - q;
-        const double hj = up.dot(cloud.points.col(j)) + offset;
-        if (d.squaredNorm() > options.boundary_radius * options.boundary_radius ||
-            std::abs(hj - hq) > options.min_step) {
-          return;
+      for_cells_near(a, b, near_cells, [&](size_t k2) {
+        for (int s3 = cell_start[k2]; s3 < cell_start[k2 + 1]; ++s3) {
+          const int j = face[static_cast<size_t>(s3)];
+          if (j == i) continue;
+          const Eigen::Vector2d d = uv(j) - q;
+          const double hj = up.dot(cloud.points.col(j)) + offset;
+          if (d.squaredNorm() > options.boundary_radius * options.boundary_radius ||
+              std::abs(hj - hq) > options.min_step) {
+            continue;
+          }
+          angles.push_back(std::atan2(d.y(), d.x()));
         }
-        angles.push_back(std::atan2(d.y(), d.x()));
       });
       if (angles.size() < 3) continue;  // Isolated: noise, not a face.
       std::sort(angles.begin(), angles.end());
@@ -234,18 +231,14 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     const int a = std::clamp(static_cast<int>((e.position.x() - u_min) / cell), 0, nu - 1);
     const int b = std::clamp(static_cast<int>((e.position.y() - v_min) / cell), 0, nv - 1);
     near.clear();
-    for (int b2 = std::max(0, b - reach); b2 <= std::min(nv - 1, b + reach); ++b2) {
-      for (int a2 = std::max(0, a - reach); a2 <= std::min(nu - 1, a + reach); ++a2) {
-        const size_t k2 =
-            static_cast<size_t>(b2) * static_cast<size_t>(nu) + static_cast<size_t>(a2);
-        for (int j = boundary_start[k2]; j < boundary_start[k2 + 1]; ++j) {
-          const Boundary& f = boundary[static_cast<size_t>(j)];
-          if (f.out.dot(e.out) < cos_same_side) continue;  // Another side, or a thin part's back.
-          const Eigen::Vector2d d = f.position - e.position;
-          if (d.norm() <= radius) near.push_back(d);
-        }
+    for_cells_near(a, b, reach, [&](size_t k2) {
+      for (int j = boundary_start[k2]; j < boundary_start[k2 + 1]; ++j) {
+        const Boundary& f = boundary[static_cast<size_t>(j)];
+        if (f.out.dot(e.out) < cos_same_side) continue;  // Another side, or a thin part's back.
+        const Eigen::Vector2d d = f.position - e.position;
+        if (d.norm() <= radius) near.push_back(d);
       }
-    }
+    });
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     Eigen::Matrix2d outer = Eigen::Matrix2d::Zero();
     for (const Eigen::Vector2d& d : near) {
@@ -258,14 +251,12 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     const Eigen::Matrix2d covariance = outer / n - mean * mean.transpose();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(covariance);
     if (!(eig.eigenvalues()[1] > 4.0 * eig.eigenvalues()[0])) return std::nullopt;  // A corner.
-    const double rms = std::sqrt(std::max(0.0, eig.eigenvalues()[0]));
+    if (std::sqrt(std::max(0.0, eig.eigenvalues()[0])) > options.max_line_rms) return std::nullopt;
     Line line;
     line.normal = eig.eigenvectors().col(0);
     if (line.normal.dot(e.out) < 0.0) line.normal = -line.normal;
-    line.position = mean;
-    if (rms > options.max_line_rms) return std::nullopt;
-    // The edge point onto the fitted line.
-    line.position = e.position + line.position.dot(line.normal) * line.normal;
+    // The edge point onto the fitted line (through the neighbours' mean).
+    line.position = e.position + mean.dot(line.normal) * line.normal;
     return line;
   };
   for (const Boundary& e : boundary) {

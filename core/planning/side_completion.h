@@ -37,7 +37,8 @@ struct SideCompletionOptions {
   double edge_fit_radius = 0.004;
   /// ... or within this radius when those lie on a line within max_line_rms, metres: a wall
   /// along a straight edge then takes its direction from the edge's length, not from the few
-  /// jittery points next to it (a square tube's side walls were off by up to ±20°).
+  /// jittery points next to it (on a square tube 337 of 1300 side-wall points were more than 10°
+  /// off, 48 with it).
   double long_edge_fit_radius = 0.010;
   double max_line_rms = 0.0006;  ///< Metres.
   /// ... moved out by this much, metres: the last point seen on a top face lies about half a
