@@ -214,6 +214,7 @@ nlohmann::json GraspJson(const GraspCandidate& g) {
           {"reachable", g.reachable},
           {"score", g.score},
           {"seed_index", g.seed_index},
+          {"family_tilt", g.family_tilt},
           {"found_after_ms", g.found_after_s * 1e3}};
 }
 
@@ -343,6 +344,7 @@ int RunPlan(const PlanArgs& args) {
                                           {"isf_runs", result->isf_runs},
                                           {"duplicates", result->duplicates},
                                           {"skipped_seeds", result->skipped_seeds},
+                                          {"tilted_grasps", result->tilted_grasps},
                                           {"rejections", rejections},
                                           {"stop_reason", result->stop_reason},
                                           {"no_grasp_reason", result->no_grasp_reason},

@@ -6,6 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "core/common/status_macros.h"
+
 namespace fitgrasp {
 
 std::optional<FreeRotation> FindFreeRotation(const Correspondences& c, double max_ratio) {
@@ -35,50 +37,87 @@ std::optional<FreeRotation> FindFreeRotation(const Correspondences& c, double ma
   return free;
 }
 
-absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const ScenePyramid& scene,
-                                            const IsfResult& fit,
-                                            const Eigen::Vector3d& preferred_approach_C,
-                                            const IsfOptions& isf,
-                                            const FreeRotationOptions& options) {
-  if (!fit.ok()) return fit;
+namespace {
+
+// `fit` turned by `angle` about `free`, scored there (if `polish`, polished with level-0 ISF when
+// its error grew); nullopt when the turned fit is lost or worse than `max_error`.
+absl::StatusOr<std::optional<IsfResult>> TurnFit(const GripperModel& gripper,
+                                                 const ScenePyramid& scene, const IsfResult& fit,
+                                                 const FreeRotation& free, double angle,
+                                                 double max_error, bool polish,
+                                                 const IsfOptions& isf,
+                                                 const FreeRotationOptions& options) {
+  if (std::abs(angle) < 1e-3) return std::optional<IsfResult>(fit);
+  Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+  turn.linear() = Eigen::AngleAxisd(angle, free.axis).toRotationMatrix();
+  turn.translation() = free.point - turn.linear() * free.point;
+  // About a truly free axis the turn keeps the fit: score the turned pose as it is, and polish
+  // with level-0 ISF only if the error grew.
+  absl::StatusOr<IsfResult> turned = EvaluateFit(gripper, scene, turn * fit.X_CG, fit.width, isf);
+  if (!turned.ok()) return turned.status();
+  if (polish && (!turned->ok() || turned->fit_error > max_error)) {
+    IsfOptions level0 = isf;
+    level0.levels = 1;
+    level0.max_iterations = options.polish_iterations;
+    turned = RunIsf(gripper, scene, turn * fit.X_CG, fit.width, level0);
+    if (!turned.ok()) return turned.status();
+  }
+  if (!turned->ok() || turned->fit_error > max_error) return std::optional<IsfResult>();
+  turned->total_iterations += fit.total_iterations;
+  turned->ipfo_rounds += fit.ipfo_rounds;
+  turned->iterations_per_level = fit.iterations_per_level;
+  return std::optional<IsfResult>(*std::move(turned));
+}
+
+}  // namespace
+
+absl::StatusOr<std::vector<FreeRotationMember>> TurnAboutFreeRotation(
+    const GripperModel& gripper, const ScenePyramid& scene, const IsfResult& fit,
+    const Eigen::Vector3d& preferred_approach_C, const std::vector<double>& tilts_rad,
+    const IsfOptions& isf, const FreeRotationOptions& options) {
+  std::vector<FreeRotationMember> members;
+  if (!fit.ok()) return members;
   const Eigen::Matrix3Xd p =
       (fit.X_CG.linear() * gripper.ContactPointsAtWidth(0, fit.width)).colwise() +
       fit.X_CG.translation();
   const Correspondences pairs =
       MatchCorrespondences(p, fit.X_CG.linear() * gripper.contact_samples(0).n_G,
                            gripper.contact_samples(0).side, scene.level(0), isf.correspondence);
-  if (pairs.status != MatchStatus::kOk) return fit;
+  if (pairs.status != MatchStatus::kOk) return members;
   const std::optional<FreeRotation> free = FindFreeRotation(pairs, options.max_ratio);
-  if (!free) return fit;
+  if (!free) return members;
   // Angle about the axis that brings z_G closest to the preferred approach.
   const Eigen::Vector3d a = preferred_approach_C.normalized();
   const Eigen::Vector3d z = fit.X_CG.linear().col(2);
   const Eigen::Vector3d z_perp = z - z.dot(free->axis) * free->axis;
-  if (z_perp.norm() < 1e-6) return fit;
+  if (z_perp.norm() < 1e-6) return members;
   const double theta = std::atan2(free->axis.cross(z_perp).dot(a), z_perp.dot(a));
-  if (std::abs(theta) < 1e-3) return fit;
-  Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
-  turn.linear() = Eigen::AngleAxisd(theta, free->axis).toRotationMatrix();
-  turn.translation() = free->point - turn.linear() * free->point;
-  // About a truly free axis the turn keeps the fit: score the turned pose as it is, and polish
-  // with level-0 ISF only if the error grew.
   const double max_error =
       std::max(options.max_error_growth * fit.fit_error, fit.fit_error + options.error_slack);
-  absl::StatusOr<IsfResult> aligned = EvaluateFit(gripper, scene, turn * fit.X_CG, fit.width, isf);
-  if (!aligned->ok() || aligned->fit_error > max_error) {
-    IsfOptions polish = isf;
-    polish.levels = 1;
-    polish.max_iterations = options.polish_iterations;
-    aligned = RunIsf(gripper, scene, turn * fit.X_CG, fit.width, polish);
-    if (!aligned.ok()) return aligned.status();
+  for (const double tilt : tilts_rad) {
+    absl::StatusOr<std::optional<IsfResult>> member =
+        TurnFit(gripper, scene, fit, *free, theta + tilt, max_error,
+                tilt == 0.0 || options.polish_tilted, isf, options);
+    if (!member.ok()) return member.status();
+    if (member->has_value()) {
+      members.push_back({tilt, **std::move(member)});
+    } else if (tilt == 0.0) {
+      members.push_back({tilt, fit});  // The aligned fit is worse: keep ISF's own orientation.
+    }
   }
-  if (!aligned->ok() || aligned->fit_error > max_error) {
-    return fit;
-  }
-  aligned->total_iterations += fit.total_iterations;
-  aligned->ipfo_rounds += fit.ipfo_rounds;
-  aligned->iterations_per_level = fit.iterations_per_level;
-  return aligned;
+  return members;
+}
+
+absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const ScenePyramid& scene,
+                                            const IsfResult& fit,
+                                            const Eigen::Vector3d& preferred_approach_C,
+                                            const IsfOptions& isf,
+                                            const FreeRotationOptions& options) {
+  FITGRASP_ASSIGN_OR_RETURN(
+      std::vector<FreeRotationMember> aligned,
+      TurnAboutFreeRotation(gripper, scene, fit, preferred_approach_C, {0.0}, isf, options));
+  if (aligned.empty()) return fit;
+  return std::move(aligned.front().fit);
 }
 
 }  // namespace fitgrasp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include <Eigen/Core>
@@ -35,6 +36,10 @@ struct FreeRotationOptions {
   double max_error_growth = 1.5;
   double error_slack = 1e-7;
   int polish_iterations = 40;  ///< Level-0 ISF iterations after the turn.
+  /// Polish tilted family members too (TurnAboutFreeRotation). Off: a member is kept only if it
+  /// fits as turned, i.e. the rotation is truly free there; polishing each of four members
+  /// tripled BM_PlanSingleObject's time (keyed shaft: its key flat makes the turn cost error).
+  bool polish_tilted = false;
 };
 
 /// Past the paper: when the converged fit `fit` leaves a rotation free, ISF's final orientation
@@ -47,5 +52,21 @@ absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const S
                                             const Eigen::Vector3d& preferred_approach_C,
                                             const IsfOptions& isf = {},
                                             const FreeRotationOptions& options = {});
+
+/// Past the paper: a fit that leaves a rotation free stands for a family of equally good grasps
+/// (a shaft in a groove can be taken from straight above or from either side). Returns one
+/// member per entry of `tilts_rad`: the fit turned about the free axis to the aligned
+/// orientation of AlignFreeRotation and then by that signed angle more (polished only if
+/// options.polish_tilted), kept only if its fit error stays within AlignFreeRotation's bounds
+/// (else left out). Empty when nothing is
+/// free. A tilt of 0 always gives a member: AlignFreeRotation's fit.
+struct FreeRotationMember {
+  double tilt = 0.0;  ///< Signed turn from the aligned orientation, rad.
+  IsfResult fit;
+};
+absl::StatusOr<std::vector<FreeRotationMember>> TurnAboutFreeRotation(
+    const GripperModel& gripper, const ScenePyramid& scene, const IsfResult& fit,
+    const Eigen::Vector3d& preferred_approach_C, const std::vector<double>& tilts_rad,
+    const IsfOptions& isf = {}, const FreeRotationOptions& options = {});
 
 }  // namespace fitgrasp

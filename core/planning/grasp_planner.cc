@@ -73,14 +73,11 @@ absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const Pl
   return scored.ok() ? scored : fit;
 }
 
-SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolume& collision,
-                        const PlanningScene& scene, const PlannerOptions& o, const Seed& seed) {
+// Checks one fitted grasp: width, coverage, residual, region, reach, collision.
+SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& collision,
+                     const PlanningScene& scene, const PlannerOptions& o, const Seed& seed,
+                     absl::StatusOr<IsfResult> fit) {
   SeedEvaluation e;
-  auto fit = RunIsf(gripper, scene.pyramid(), seed.X_CG, seed.width, o.isf);
-  if (fit.ok() && fit->ok() && o.align_free_rotation) {
-    fit = AlignFreeRotation(gripper, scene.pyramid(), *fit, o.explorer.pose.approach_axis_C, o.isf,
-                            o.free_rotation);
-  }
   if (fit.ok() && fit->ok() && o.max_floor_lift > 0.0 && scene.support_plane()) {
     fit = LiftClearOfFloor(gripper, scene, *fit, o);
   }
@@ -160,6 +157,60 @@ SeedEvaluation Evaluate(const GripperModel& gripper, const GripperCollisionVolum
   return e;
 }
 
+// One seed: ISF, the fit turned toward the approach axis (AlignFreeRotation), checked. Keeps
+// ISF's fit for the tilted members of its free-rotation family, which are checked later and
+// only for seeds worth it (TiltedMembers).
+struct SeedRun {
+  SeedEvaluation aligned;
+  std::optional<IsfResult> fit;
+};
+
+SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& collision,
+                 const PlanningScene& scene, const PlannerOptions& o, const Seed& seed) {
+  SeedRun run;
+  absl::StatusOr<IsfResult> fit = RunIsf(gripper, scene.pyramid(), seed.X_CG, seed.width, o.isf);
+  if (fit.ok() && fit->ok() && o.align_free_rotation) {
+    if (o.free_rotation_tilt_step > 0.0 && o.free_rotation_max_tilt > 0.0) run.fit = *fit;
+    fit = AlignFreeRotation(gripper, scene.pyramid(), *fit, o.explorer.pose.approach_axis_C, o.isf,
+                            o.free_rotation);
+  }
+  run.aligned = Check(gripper, collision, scene, o, seed, std::move(fit));
+  return run;
+}
+
+// Whether a seed's tilted members may add a grasp: its aligned fit gave a new grasp, or fitted
+// well and failed only on a collision or the reach, which another approach may avoid. (They are
+// the aligned fit turned: where it fits poorly, so do they; where it was a duplicate, so are they.)
+bool WorthTilting(const SeedRun& run, bool new_grasp) {
+  if (!run.fit) return false;
+  if (run.aligned.accepted) return new_grasp;
+  return !run.aligned.grasp.collision_free || !run.aligned.grasp.reachable;
+}
+
+// The tilted members of the seed's free-rotation family (±step, ±2·step, ... up to max_tilt),
+// each checked; empty when the fit has no free rotation.
+std::vector<SeedEvaluation> TiltedMembers(const GripperModel& gripper,
+                                          const GripperCollisionVolume& collision,
+                                          const PlanningScene& scene, const PlannerOptions& o,
+                                          const Seed& seed, const IsfResult& fit) {
+  std::vector<double> tilts;
+  for (double t = o.free_rotation_tilt_step; t <= o.free_rotation_max_tilt + 1e-9;
+       t += o.free_rotation_tilt_step) {
+    tilts.push_back(t);
+    tilts.push_back(-t);
+  }
+  std::vector<SeedEvaluation> members;
+  absl::StatusOr<std::vector<FreeRotationMember>> family =
+      TurnAboutFreeRotation(gripper, scene.pyramid(), fit, o.explorer.pose.approach_axis_C, tilts,
+                            o.isf, o.free_rotation);
+  if (!family.ok()) return members;
+  for (FreeRotationMember& member : *family) {
+    members.push_back(Check(gripper, collision, scene, o, seed, std::move(member.fit)));
+    members.back().grasp.family_tilt = member.tilt;
+  }
+  return members;
+}
+
 bool SameGrasp(const GraspCandidate& a, const GraspCandidate& b, const PlannerOptions& o) {
   if ((a.X_CG.translation() - b.X_CG.translation()).norm() > o.dedup_distance) return false;
   const Eigen::Matrix3d R = a.X_CG.linear().transpose() * b.X_CG.linear();
@@ -198,6 +249,11 @@ absl::Status Validate(const PlannerOptions& o) {
   if (!(o.skip_seeds_near_grasps >= 0.0)) {
     return absl::InvalidArgumentError(
         absl::StrCat("skip_seeds_near_grasps must be >= 0, got ", o.skip_seeds_near_grasps));
+  }
+  if (!(o.free_rotation_tilt_step >= 0.0) || !(o.free_rotation_max_tilt >= 0.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("free_rotation_tilt_step and free_rotation_max_tilt must be >= 0, got ",
+                     o.free_rotation_tilt_step, " and ", o.free_rotation_max_tilt));
   }
   if (!(o.time_budget_s > 0.0)) {
     return absl::InvalidArgumentError(
@@ -303,47 +359,84 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
         continue;
       }
     }
-    std::vector<SeedEvaluation> evaluations(seeds.size());
+    std::vector<SeedRun> runs(seeds.size());
+    std::vector<char> skipped(seeds.size(), 0);
     auto run = [&](int i) {
       if (cancelled()) {
-        evaluations[static_cast<size_t>(i)].reason = "cancelled";
+        skipped[static_cast<size_t>(i)] = 1;
         return;
       }
-      evaluations[static_cast<size_t>(i)] =
+      runs[static_cast<size_t>(i)] =
           Evaluate(gripper, collision, scene, o, seeds[static_cast<size_t>(i)]);
     };
-    if (pool_ != nullptr) {
-      pool_->ParallelFor(static_cast<int>(seeds.size()), run);
-    } else {
-      for (int i = 0; i < static_cast<int>(seeds.size()); ++i) run(i);
-    }
-    // Report and accept in seed order: identical seeds give identical output on any pool.
-    for (size_t i = 0; i < seeds.size(); ++i) {
-      SeedEvaluation& e = evaluations[i];
-      if (e.reason == "cancelled") continue;
-      ++result.isf_runs;
-      if (e.accepted) {
-        const bool duplicate =
-            std::any_of(accepted.begin(), accepted.end(),
-                        [&](const GraspCandidate& a) { return SameGrasp(a, e.grasp, o); });
-        if (duplicate) {
-          ++result.duplicates;
-          ex->Report(seeds[i], std::min(1.0, e.regret + 0.25));  // Like kDuplicateRegret.
-          continue;
-        }
-        const int from_region = static_cast<int>(
-            std::count_if(accepted.begin(), accepted.end(),
-                          [&](const GraspCandidate& a) { return a.region == e.grasp.region; }));
-        ex->Report(seeds[i], std::min(1.0, e.regret + o.region_saturation * from_region));
-        if (static_cast<int>(accepted.size()) >= o.max_grasps) continue;
-        e.grasp.found_after_s = std::chrono::duration<double>(Clock::now() - control.start).count();
-        if (result.first_grasp_ms < 0) result.first_grasp_ms = Ms(control.start, Clock::now());
-        accepted.push_back(e.grasp);
-        if (on_grasp) on_grasp(accepted.back());
+    auto parallel = [&](int n, const std::function<void(int)>& f) {
+      if (pool_ != nullptr) {
+        pool_->ParallelFor(n, f);
       } else {
-        ex->Report(seeds[i], e.regret);
-        ++result.rejections[e.reason];
+        for (int i = 0; i < n; ++i) f(i);
       }
+    };
+    parallel(static_cast<int>(seeds.size()), run);
+    // Offers `e` as a grasp; returns the regret it earns (1 when it is not a new grasp).
+    auto offer = [&](SeedEvaluation& e) -> double {
+      const bool duplicate =
+          std::any_of(accepted.begin(), accepted.end(),
+                      [&](const GraspCandidate& a) { return SameGrasp(a, e.grasp, o); });
+      if (duplicate) return -1.0;
+      const int from_region = static_cast<int>(
+          std::count_if(accepted.begin(), accepted.end(),
+                        [&](const GraspCandidate& a) { return a.region == e.grasp.region; }));
+      const double regret = std::min(1.0, e.regret + o.region_saturation * from_region);
+      if (static_cast<int>(accepted.size()) >= o.max_grasps) return regret;
+      e.grasp.found_after_s = std::chrono::duration<double>(Clock::now() - control.start).count();
+      if (result.first_grasp_ms < 0) result.first_grasp_ms = Ms(control.start, Clock::now());
+      accepted.push_back(e.grasp);
+      if (on_grasp) on_grasp(accepted.back());
+      return regret;
+    };
+    // Accept in seed order: identical seeds give identical output on any pool. First the
+    // aligned fits, then the tilted members of the seeds worth it.
+    std::vector<double> regrets(seeds.size(), 1.0);
+    std::vector<int> tilt;  // Seeds whose tilted members are checked.
+    for (size_t i = 0; i < seeds.size(); ++i) {
+      if (skipped[i]) continue;
+      ++result.isf_runs;
+      SeedEvaluation& e = runs[i].aligned;
+      bool new_grasp = false;
+      if (!e.accepted) {
+        regrets[i] = e.regret;
+        ++result.rejections[e.reason];
+      } else if (const double r = offer(e); r < 0.0) {
+        ++result.duplicates;
+        regrets[i] = std::min(1.0, e.regret + 0.25);  // Like kDuplicateRegret.
+      } else {
+        regrets[i] = r;
+        new_grasp = true;
+      }
+      if (WorthTilting(runs[i], new_grasp)) tilt.push_back(static_cast<int>(i));
+    }
+    std::vector<std::vector<SeedEvaluation>> tilted(seeds.size());
+    if (static_cast<int>(accepted.size()) < o.max_grasps && !tilt.empty() &&
+        Clock::now() < deadline) {
+      parallel(static_cast<int>(tilt.size()), [&](int k) {
+        const size_t i = static_cast<size_t>(tilt[static_cast<size_t>(k)]);
+        if (!cancelled()) {
+          tilted[i] = TiltedMembers(gripper, collision, scene, o, seeds[i], *runs[i].fit);
+        }
+      });
+    }
+    for (size_t i = 0; i < seeds.size(); ++i) {
+      if (skipped[i]) continue;
+      for (SeedEvaluation& member : tilted[i]) {
+        if (!member.accepted || static_cast<int>(accepted.size()) >= o.max_grasps) continue;
+        const size_t before = accepted.size();
+        const double r = offer(member);
+        if (accepted.size() > before) {
+          ++result.tilted_grasps;
+          regrets[i] = std::min(regrets[i], r);
+        }
+      }
+      ex->Report(seeds[i], regrets[i]);
     }
   }
   std::stable_sort(

@@ -69,6 +69,13 @@ struct PlannerOptions {
   /// take 66 ISF runs instead of 37 (more duplicates on the way to 10 grasps).
   bool seat_fingers = false;
   FreeRotationOptions free_rotation = {};
+  /// Past the paper: a fit with a free rotation (a shaft in a groove) is a family of equally
+  /// good grasps. Besides the aligned member, the planner checks members tilted about the free
+  /// axis by ±step, ±2·step, ... up to max_tilt (rad; step 0 = aligned member only), and keeps
+  /// each that passes as a grasp of its own: the robot gets other approaches to the same fit
+  /// when the upright one is blocked or out of its reach. The step should exceed dedup_angle.
+  double free_rotation_tilt_step = 0.3490658503988659;  ///< 20°.
+  double free_rotation_max_tilt = 0.6981317007977318;   ///< 40°.
   /// The contact allowance of the collision test grows to this many times the fit's
   /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a
   /// 20 mm shaft on a stereo cloud (σ ≈ 0.6 mm) lost 85 of 200 fits to its own noisy points.
@@ -118,6 +125,8 @@ struct PlanResult {
       rejections;  ///< Reason -> count (isf:*, width_limit, collision:*, ...).
   int duplicates = 0;
   int skipped_seeds = 0;  ///< Seeds not run: they started on an accepted grasp.
+  /// Accepted grasps that are tilted members of a free-rotation family (counted in `grasps`).
+  int tilted_grasps = 0;
   int input_points = 0;
   int scene_points = 0;
   double prepare_ms = 0.0;

@@ -361,6 +361,7 @@ void ToProto(const GraspCandidate& g, int index, v1::GraspCandidate* out) {
   out->set_seed_index(g.seed_index);
   out->set_region(g.region);
   out->set_found_after_s(g.found_after_s);
+  out->set_family_tilt(g.family_tilt);
 }
 
 GraspCandidate FromProto(const v1::GraspCandidate& in) {
@@ -384,6 +385,7 @@ GraspCandidate FromProto(const v1::GraspCandidate& in) {
   g.seed_index = in.seed_index();
   g.region = in.region();
   g.found_after_s = in.found_after_s();
+  g.family_tilt = in.family_tilt();
   return g;
 }
 
@@ -397,6 +399,7 @@ void ToProto(const PlanReply& reply, v1::PlanSummary* out) {
   out->set_gripper(reply.gripper);
   out->set_isf_runs(r.isf_runs);
   out->set_duplicates(r.duplicates);
+  out->set_tilted_grasps(r.tilted_grasps);
   for (const auto& [reason, n] : r.rejections) (*out->mutable_rejections())[reason] = n;
   out->set_no_grasp_reason(r.no_grasp_reason);
   out->set_input_points(r.input_points);
@@ -420,6 +423,7 @@ PlanReply SummaryFields(const v1::PlanSummary& s) {
   r.explorer = s.explorer();
   r.isf_runs = s.isf_runs();
   r.duplicates = s.duplicates();
+  r.tilted_grasps = s.tilted_grasps();
   for (const auto& [reason, n] : s.rejections()) r.rejections[reason] = n;
   r.no_grasp_reason = s.no_grasp_reason();
   r.input_points = s.input_points();
@@ -461,7 +465,8 @@ std::vector<int> RankingByFoundOrder(const std::vector<GraspCandidate>& found_or
   for (const GraspCandidate& g : ranked) {
     int index = -1;
     for (size_t i = 0; i < found_order.size(); ++i) {
-      if (found_order[i].seed_index == g.seed_index) {
+      if (found_order[i].seed_index == g.seed_index &&
+          found_order[i].family_tilt == g.family_tilt) {
         index = static_cast<int>(i);
         break;
       }

@@ -68,7 +68,8 @@ TEST(FreeRotationTest, AlignmentTurnsATiltedCylinderFitUpright) {
       Pose({0.0, 0.0, 0.49}, {0, 0, 0});  // Shaft along x, below the camera.
   const ScenePyramid scene =
       *ScenePyramid::Build(testing::SampleMesh(testing::CylinderAlongX(0.010, 0.08), 0.001, X_CO));
-  const auto tilted = RunIsf(testing::DefaultGripper(), scene, X_CO * Pose({}, {0.4, 0, 0}), 0.02);
+  const auto tilted =
+      RunIsf(testing::DefaultGripper(), scene, X_CO * Pose({0, 0, 0}, {0.4, 0, 0}), 0.02);
   ASSERT_TRUE(tilted.ok() && tilted->ok());
   ASSERT_LT(tilted->X_CG.linear().col(2).z(), std::cos(10.0 * M_PI / 180.0));  // Still tilted.
 
@@ -82,6 +83,34 @@ TEST(FreeRotationTest, AlignmentTurnsATiltedCylinderFitUpright) {
   EXPECT_LE(aligned->fit_error,
             std::max(o.max_error_growth * tilted->fit_error, tilted->fit_error + o.error_slack));
   EXPECT_NEAR(aligned->width, tilted->width, 1e-4);
+}
+
+TEST(FreeRotationTest, FamilyMembersTiltTheApproachByTheirAngleAndKeepTheFit) {
+  const Eigen::Isometry3d X_CO = Pose({0.0, 0.0, 0.49}, {0, 0, 0});  // Shaft along x.
+  const ScenePyramid scene =
+      *ScenePyramid::Build(testing::SampleMesh(testing::CylinderAlongX(0.010, 0.08), 0.001, X_CO));
+  const auto fit =
+      RunIsf(testing::DefaultGripper(), scene, X_CO * Pose({0, 0, 0}, {0.4, 0, 0}), 0.02);
+  ASSERT_TRUE(fit.ok() && fit->ok());
+  const double step = 20.0 * M_PI / 180.0;
+
+  const auto family = TurnAboutFreeRotation(testing::DefaultGripper(), scene, *fit,
+                                            Eigen::Vector3d::UnitZ(), {0.0, step, -step});
+
+  ASSERT_TRUE(family.ok()) << family.status();
+  ASSERT_EQ(family->size(), 3u);
+  const FreeRotationOptions o;
+  for (const FreeRotationMember& m : *family) {
+    const Eigen::Vector3d z = m.fit.X_CG.linear().col(2);
+    EXPECT_NEAR(std::acos(std::min(1.0, z.z())), std::abs(m.tilt), 2.0 * M_PI / 180.0)
+        << "tilt " << m.tilt;
+    EXPECT_LE(m.fit.fit_error,
+              std::max(o.max_error_growth * fit->fit_error, fit->fit_error + o.error_slack));
+    EXPECT_NEAR(m.fit.width, fit->width, 1e-4);
+    EXPECT_NEAR(m.fit.X_CG.translation().z(), 0.49, 1e-3);  // Still about the shaft's axis.
+  }
+  // ±20° about the shaft (x) lean the approach to opposite sides.
+  EXPECT_LT((*family)[1].fit.X_CG.linear()(1, 2) * (*family)[2].fit.X_CG.linear()(1, 2), 0.0);
 }
 
 }  // namespace

@@ -63,8 +63,34 @@ TEST(GraspPlannerTest, WithABinModelGraspsApproachAlongTheBinsDownAxis) {
   ASSERT_TRUE(result.ok()) << result.status();
   ASSERT_GE(result->grasps.size(), 1u) << result->no_grasp_reason;
   for (const GraspCandidate& g : result->grasps) {
-    EXPECT_GT(g.approach_C.dot(down_C), std::cos(0.15)) << "approach " << g.approach_C.transpose();
+    // Members of a free-rotation family lean away from it by their tilt.
+    EXPECT_NEAR(std::acos(std::min(1.0, g.approach_C.dot(down_C))), std::abs(g.family_tilt), 0.15)
+        << "approach " << g.approach_C.transpose() << ", tilt " << g.family_tilt;
   }
+}
+
+TEST(GraspPlannerTest, AShaftInAGrooveAlsoGivesTiltedMembersOfItsFreeRotation) {
+  PlanRequest request = ShaftRequest();
+  request.options.max_grasps = 10;
+  const GraspPlanner planner;
+
+  const auto with = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+  request.options.free_rotation_tilt_step = 0.0;
+  const auto without = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(with.ok() && without.ok());
+  int tilted = 0;
+  for (const GraspCandidate& g : with->grasps) {
+    if (g.family_tilt == 0.0) continue;
+    ++tilted;
+    EXPECT_NEAR(std::acos(std::min(1.0, g.approach_C.z())), std::abs(g.family_tilt), 0.1);
+    EXPECT_GT(std::abs(g.X_CG.linear().col(0).x()), 0.99);  // Still along the shaft.
+    EXPECT_TRUE(g.collision_free);
+  }
+  EXPECT_GT(tilted, 0);
+  EXPECT_EQ(tilted, with->tilted_grasps);
+  EXPECT_EQ(without->tilted_grasps, 0);
+  for (const GraspCandidate& g : without->grasps) EXPECT_EQ(g.family_tilt, 0.0);
 }
 
 TEST(GraspPlannerTest, WithoutABinGraspsApproachIntoTheTablePlane) {
@@ -81,7 +107,9 @@ TEST(GraspPlannerTest, WithoutABinGraspsApproachIntoTheTablePlane) {
   ASSERT_TRUE(result.ok()) << result.status();
   ASSERT_GE(result->grasps.size(), 1u) << result->no_grasp_reason;
   for (const GraspCandidate& g : result->grasps) {
-    EXPECT_GT(g.approach_C.dot(into_table_C), std::cos(0.15)) << g.approach_C.transpose();
+    EXPECT_NEAR(std::acos(std::min(1.0, g.approach_C.dot(into_table_C))), std::abs(g.family_tilt),
+                0.15)
+        << "approach " << g.approach_C.transpose() << ", tilt " << g.family_tilt;
   }
 }
 
