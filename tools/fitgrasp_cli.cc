@@ -338,41 +338,57 @@ int RunPlan(const PlanArgs& args) {
     for (const GraspCandidate& g : result->grasps) std::printf("%s\n", GraspJson(g).dump().c_str());
     nlohmann::json rejections = nlohmann::json::object();
     for (const auto& [reason, n] : result->rejections) rejections[reason] = n;
-    std::printf("%s\n", nlohmann::json({{"summary",
-                                         {{"grasps", result->grasps.size()},
-                                          {"explorer", result->explorer},
-                                          {"isf_runs", result->isf_runs},
-                                          {"duplicates", result->duplicates},
-                                          {"skipped_seeds", result->skipped_seeds},
-                                          {"tilted_grasps", result->tilted_grasps},
-                                          {"rejections", rejections},
-                                          {"stop_reason", result->stop_reason},
-                                          {"no_grasp_reason", result->no_grasp_reason},
-                                          {"input_points", result->input_points},
-                                          {"scene_points", result->scene_points},
-                                          {"prepare_ms", result->prepare_ms},
-                                          {"first_grasp_ms", result->first_grasp_ms},
-                                          {"plan_ms", result->total_ms},
-                                          {"total_ms", total_ms}}}})
-                            .dump()
-                            .c_str());
+    nlohmann::json summary = {{"summary",
+                               {{"grasps", result->grasps.size()},
+                                {"explorer", result->explorer},
+                                {"isf_runs", result->isf_runs},
+                                {"duplicates", result->duplicates},
+                                {"skipped_seeds", result->skipped_seeds},
+                                {"tilted_grasps", result->tilted_grasps},
+                                {"rejections", rejections},
+                                {"stop_reason", result->stop_reason},
+                                {"no_grasp_reason", result->no_grasp_reason},
+                                {"input_points", result->input_points},
+                                {"scene_points", result->scene_points},
+                                {"prepare_ms", result->prepare_ms},
+                                {"first_grasp_ms", result->first_grasp_ms},
+                                {"plan_ms", result->total_ms},
+                                {"total_ms", total_ms}}}};
+    if (const ScenePreparationTimes& t = result->prepare_times; t.total_ms > 0.0) {
+      // In-process plans only: the server's summary carries the total.
+      summary["summary"]["prepare_breakdown_ms"] = {{"thin", t.thin_ms},
+                                                    {"normals", t.normals_ms},
+                                                    {"region", t.region_ms},
+                                                    {"index", t.index_ms},
+                                                    {"obstacles", t.obstacles_ms}};
+    }
+    std::printf("%s\n", summary.dump().c_str());
     return 0;
   }
-  std::printf("%-4s %-28s %-30s %8s %9s %8s %7s\n", "rank", "position_m", "quaternion_wxyz",
-              "width_mm", "fit_rms_mm", "coverage", "score");
+  std::printf("%-4s %-28s %-30s %8s %9s %8s %7s %8s\n", "rank", "position_m", "quaternion_wxyz",
+              "width_mm", "fit_rms_mm", "coverage", "score", "tilt_deg");
   for (const GraspCandidate& g : result->grasps) {
     const Eigen::Quaterniond q(g.X_CG.linear());
     const Eigen::Vector3d p = g.X_CG.translation();
-    std::printf("%-4d %8.4f %8.4f %8.4f   %6.3f %6.3f %6.3f %6.3f %8.2f %9.3f %8.2f %7.3f\n",
+    std::printf("%-4d %8.4f %8.4f %8.4f   %6.3f %6.3f %6.3f %6.3f %8.2f %9.3f %8.2f %7.3f %8.0f\n",
                 g.rank, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), g.width * 1e3,
-                g.point_to_plane_rms * 1e3, g.coverage, g.score);
+                g.point_to_plane_rms * 1e3, g.coverage, g.score, g.family_tilt * 180.0 / M_PI);
   }
-  std::printf("%zu grasps (%s explorer, %d ISF runs, %d duplicates, stop: %s)\n",
-              result->grasps.size(), result->explorer.c_str(), result->isf_runs, result->duplicates,
-              result->stop_reason.c_str());
+  std::printf(
+      "%zu grasps (%d tilted family members; %s explorer, %d ISF runs, %d duplicates, "
+      "stop: %s)\n",
+      result->grasps.size(), result->tilted_grasps, result->explorer.c_str(), result->isf_runs,
+      result->duplicates, result->stop_reason.c_str());
   if (result->grasps.empty()) std::printf("%s\n", result->no_grasp_reason.c_str());
   std::printf("time: prepare %.1f ms, first grasp %.1f ms, plan %.1f ms, total %.1f ms\n",
               result->prepare_ms, result->first_grasp_ms, result->total_ms, total_ms);
+  if (const ScenePreparationTimes& t = result->prepare_times; t.total_ms > 0.0) {
+    // In-process plans only: the server's summary carries the total.
+    std::printf(
+        "prepare: thin %.1f ms, normals %.1f ms, region %.1f ms, index %.1f ms, "
+        "obstacles %.1f ms\n",
+        t.thin_ms, t.normals_ms, t.region_ms, t.index_ms, t.obstacles_ms);
+  }
   if (!result->rejections.empty()) {
     std::printf("rejected:");
     for (const auto& [reason, n] : result->rejections) std::printf(" %s=%d", reason.c_str(), n);

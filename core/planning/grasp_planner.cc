@@ -313,6 +313,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   result.input_points = scene.input_points();
   result.scene_points = scene.cloud().size();
   result.prepare_ms = scene.prepare_ms();
+  result.prepare_times = scene.times();
   std::vector<GraspCandidate> accepted;
   int proposed = 0;
   result.stop_reason = "isf_budget";

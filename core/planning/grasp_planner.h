@@ -130,7 +130,8 @@ struct PlanResult {
   int input_points = 0;
   int scene_points = 0;
   double prepare_ms = 0.0;
-  double first_grasp_ms = -1.0;  ///< -1 when none was found.
+  ScenePreparationTimes prepare_times;  ///< Where prepare_ms went.
+  double first_grasp_ms = -1.0;         ///< -1 when none was found.
   double total_ms = 0.0;
   /// Set when no grasp was found: the most common rejection, in words.
   std::string no_grasp_reason;

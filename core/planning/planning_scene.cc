@@ -118,6 +118,9 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
     NormalEstimationOptions normals = options.normals;
     if (!normals.viewpoint)
       normals.viewpoint = cloud_C.sensor_origin.value_or(Eigen::Vector3d::Zero());
+    // As many threads as the pool has: the estimate is most of the preparation of a cloud that
+    // comes without normals (a 212k-point Kinect scene: 2.3 of 3.1 s on one thread).
+    if (pool != nullptr) normals.threads = std::max(normals.threads, pool->num_threads());
     FITGRASP_ASSIGN_OR_RETURN(cloud.normals, EstimateNormals(cloud, normals));
     estimated = true;
   }

@@ -198,8 +198,8 @@ TEST_F(GraspClientServerTest, CliPlansThroughTheServerWithTheSameOutput) {
   }
   const nlohmann::json x = nlohmann::json::parse(a.back())["summary"];
   const nlohmann::json y = nlohmann::json::parse(b.back())["summary"];
-  for (const char* key : {"grasps", "explorer", "isf_runs", "duplicates", "rejections",
-                          "stop_reason", "input_points", "scene_points"}) {
+  for (const char* key : {"grasps", "tilted_grasps", "explorer", "isf_runs", "duplicates",
+                          "rejections", "stop_reason", "input_points", "scene_points"}) {
     EXPECT_EQ(x[key], y[key]) << key;
   }
 }

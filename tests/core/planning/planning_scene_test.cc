@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/common/thread_pool.h"
 #include "tests/testing/synthetic.h"
 
 namespace fitgrasp {
@@ -84,6 +85,20 @@ TEST(PlanningSceneTest, WithoutABinOnlyASupportingPlaneIsLeftOutOfTheSurface) {
   ASSERT_TRUE(table->support_plane().has_value());
   EXPECT_LT(table->pyramid().level(0).points.cols(), table->cloud().size() / 2);
   EXPECT_EQ(plate->pyramid().level(0).points.cols(), plate->cloud().size());
+}
+
+TEST(PlanningSceneTest, NormalsEstimatedOnThePoolsThreadsAreTheSameAsOnOne) {
+  PointCloud cloud = testing::ShaftOnTable();
+  cloud.normals.resize(3, 0);  // A cloud without normals, as from most sensors.
+  ThreadPool pool(2);
+
+  const auto alone = PlanningScene::Build(cloud, std::nullopt, std::nullopt);
+  const auto pooled = PlanningScene::Build(cloud, std::nullopt, std::nullopt, {}, &pool);
+
+  ASSERT_TRUE(alone.ok() && pooled.ok());
+  ASSERT_TRUE(alone->estimated_normals() && pooled->estimated_normals());
+  ASSERT_EQ(alone->cloud().size(), pooled->cloud().size());
+  EXPECT_TRUE(alone->cloud().normals.isApprox(pooled->cloud().normals, 1e-12));
 }
 
 }  // namespace
