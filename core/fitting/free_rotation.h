@@ -58,8 +58,8 @@ absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const S
 /// member per entry of `tilts_rad`: the fit turned about the free axis to the aligned
 /// orientation of AlignFreeRotation and then by that signed angle more (polished only if
 /// options.polish_tilted), kept only if its fit error stays within AlignFreeRotation's bounds
-/// (else left out). Empty when nothing is
-/// free. A tilt of 0 always gives a member: AlignFreeRotation's fit.
+/// (else left out). Empty when nothing is free. A tilt of 0 always gives a member:
+/// AlignFreeRotation's fit.
 struct FreeRotationMember {
   double tilt = 0.0;  ///< Signed turn from the aligned orientation, rad.
   IsfResult fit;
