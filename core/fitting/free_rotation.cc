@@ -51,52 +51,58 @@ absl::StatusOr<std::optional<IsfResult>> TurnFit(const GripperModel& gripper,
   Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
   turn.linear() = Eigen::AngleAxisd(angle, free.axis).toRotationMatrix();
   turn.translation() = free.point - turn.linear() * free.point;
+  const Eigen::Isometry3d X_CG = turn * fit.X_CG;
   // About a truly free axis the turn keeps the fit: score the turned pose as it is, and polish
   // with level-0 ISF only if the error grew.
-  absl::StatusOr<IsfResult> turned = EvaluateFit(gripper, scene, turn * fit.X_CG, fit.width, isf);
-  if (!turned.ok()) return turned.status();
-  if (polish && (!turned->ok() || turned->fit_error > max_error)) {
+  IsfResult turned = RescoreMovedFit(gripper, scene, fit, X_CG, fit.width, isf);
+  if (polish && (!turned.ok() || turned.fit_error > max_error)) {
     IsfOptions level0 = isf;
     level0.levels = 1;
     level0.max_iterations = options.polish_iterations;
-    turned = RunIsf(gripper, scene, turn * fit.X_CG, fit.width, level0);
-    if (!turned.ok()) return turned.status();
+    FITGRASP_ASSIGN_OR_RETURN(turned, RunIsf(gripper, scene, X_CG, fit.width, level0));
+    turned.total_iterations += fit.total_iterations;
+    turned.ipfo_rounds += fit.ipfo_rounds;
+    turned.iterations_per_level = fit.iterations_per_level;
   }
-  if (!turned->ok() || turned->fit_error > max_error) return std::optional<IsfResult>();
-  turned->total_iterations += fit.total_iterations;
-  turned->ipfo_rounds += fit.ipfo_rounds;
-  turned->iterations_per_level = fit.iterations_per_level;
-  return std::optional<IsfResult>(*std::move(turned));
+  if (!turned.ok() || turned.fit_error > max_error) return std::optional<IsfResult>();
+  return std::optional<IsfResult>(std::move(turned));
 }
 
 }  // namespace
 
-absl::StatusOr<std::vector<FreeRotationMember>> TurnAboutFreeRotation(
-    const GripperModel& gripper, const ScenePyramid& scene, const IsfResult& fit,
-    const Eigen::Vector3d& preferred_approach_C, const std::vector<double>& tilts_rad,
-    const IsfOptions& isf, const FreeRotationOptions& options) {
-  std::vector<FreeRotationMember> members;
-  if (!fit.ok()) return members;
+std::optional<FreeRotation> FreeRotationOfFit(const GripperModel& gripper,
+                                              const ScenePyramid& scene, const IsfResult& fit,
+                                              const IsfOptions& isf,
+                                              const FreeRotationOptions& options) {
+  if (!fit.ok()) return std::nullopt;
   const Eigen::Matrix3Xd p =
       (fit.X_CG.linear() * gripper.ContactPointsAtWidth(0, fit.width)).colwise() +
       fit.X_CG.translation();
   const Correspondences pairs =
       MatchCorrespondences(p, fit.X_CG.linear() * gripper.contact_samples(0).n_G,
                            gripper.contact_samples(0).side, scene.level(0), isf.correspondence);
-  if (pairs.status != MatchStatus::kOk) return members;
-  const std::optional<FreeRotation> free = FindFreeRotation(pairs, options.max_ratio);
-  if (!free) return members;
+  if (pairs.status != MatchStatus::kOk) return std::nullopt;
+  return FindFreeRotation(pairs, options.max_ratio);
+}
+
+absl::StatusOr<std::vector<FreeRotationMember>> TurnAboutFreeRotation(
+    const GripperModel& gripper, const ScenePyramid& scene, const IsfResult& fit,
+    const FreeRotation& free, const Eigen::Vector3d& preferred_approach_C,
+    const std::vector<double>& tilts_rad, const IsfOptions& isf,
+    const FreeRotationOptions& options) {
+  std::vector<FreeRotationMember> members;
+  if (!fit.ok()) return members;
   // Angle about the axis that brings z_G closest to the preferred approach.
   const Eigen::Vector3d a = preferred_approach_C.normalized();
   const Eigen::Vector3d z = fit.X_CG.linear().col(2);
-  const Eigen::Vector3d z_perp = z - z.dot(free->axis) * free->axis;
+  const Eigen::Vector3d z_perp = z - z.dot(free.axis) * free.axis;
   if (z_perp.norm() < 1e-6) return members;
-  const double theta = std::atan2(free->axis.cross(z_perp).dot(a), z_perp.dot(a));
+  const double theta = std::atan2(free.axis.cross(z_perp).dot(a), z_perp.dot(a));
   const double max_error =
       std::max(options.max_error_growth * fit.fit_error, fit.fit_error + options.error_slack);
   for (const double tilt : tilts_rad) {
     absl::StatusOr<std::optional<IsfResult>> member =
-        TurnFit(gripper, scene, fit, *free, theta + tilt, max_error,
+        TurnFit(gripper, scene, fit, free, theta + tilt, max_error,
                 tilt == 0.0 || options.polish_tilted, isf, options);
     if (!member.ok()) return member.status();
     if (member->has_value()) {
@@ -113,9 +119,11 @@ absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const S
                                             const Eigen::Vector3d& preferred_approach_C,
                                             const IsfOptions& isf,
                                             const FreeRotationOptions& options) {
+  const std::optional<FreeRotation> free = FreeRotationOfFit(gripper, scene, fit, isf, options);
+  if (!free) return fit;
   FITGRASP_ASSIGN_OR_RETURN(
       std::vector<FreeRotationMember> aligned,
-      TurnAboutFreeRotation(gripper, scene, fit, preferred_approach_C, {0.0}, isf, options));
+      TurnAboutFreeRotation(gripper, scene, fit, *free, preferred_approach_C, {0.0}, isf, options));
   if (aligned.empty()) return fit;
   return std::move(aligned.front().fit);
 }

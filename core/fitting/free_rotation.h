@@ -53,20 +53,27 @@ absl::StatusOr<IsfResult> AlignFreeRotation(const GripperModel& gripper, const S
                                             const IsfOptions& isf = {},
                                             const FreeRotationOptions& options = {});
 
+/// The free rotation of converged fit `fit` (FindFreeRotation over its level-0 pairs), if any.
+std::optional<FreeRotation> FreeRotationOfFit(const GripperModel& gripper,
+                                              const ScenePyramid& scene, const IsfResult& fit,
+                                              const IsfOptions& isf = {},
+                                              const FreeRotationOptions& options = {});
+
 /// Past the paper: a fit that leaves a rotation free stands for a family of equally good grasps
 /// (a shaft in a groove can be taken from straight above or from either side). Returns one
-/// member per entry of `tilts_rad`: the fit turned about the free axis to the aligned
+/// member per entry of `tilts_rad`: `fit` turned about `free` (FreeRotationOfFit) to the aligned
 /// orientation of AlignFreeRotation and then by that signed angle more (polished only if
 /// options.polish_tilted), kept only if its fit error stays within AlignFreeRotation's bounds
-/// (else left out). Empty when nothing is free. A tilt of 0 always gives a member:
-/// AlignFreeRotation's fit.
+/// (else left out). A tilt of 0 always gives a member: AlignFreeRotation's fit. Empty when
+/// `free` is along the approach (no turn changes it).
 struct FreeRotationMember {
   double tilt = 0.0;  ///< Signed turn from the aligned orientation, rad.
   IsfResult fit;
 };
 absl::StatusOr<std::vector<FreeRotationMember>> TurnAboutFreeRotation(
     const GripperModel& gripper, const ScenePyramid& scene, const IsfResult& fit,
-    const Eigen::Vector3d& preferred_approach_C, const std::vector<double>& tilts_rad,
-    const IsfOptions& isf = {}, const FreeRotationOptions& options = {});
+    const FreeRotation& free, const Eigen::Vector3d& preferred_approach_C,
+    const std::vector<double>& tilts_rad, const IsfOptions& isf = {},
+    const FreeRotationOptions& options = {});
 
 }  // namespace fitgrasp

@@ -157,12 +157,13 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
   return e;
 }
 
-// One seed: ISF, the fit turned toward the approach axis (AlignFreeRotation), checked. Keeps
-// ISF's fit for the tilted members of its free-rotation family, which are checked later and
-// only for seeds worth it (TiltedMembers).
+// One seed: ISF, the fit turned toward the approach axis (as AlignFreeRotation), checked. Keeps
+// ISF's fit and its free rotation for the tilted members of the family, which are checked later
+// and only for seeds worth it (TiltedMembers).
 struct SeedRun {
   SeedEvaluation aligned;
   std::optional<IsfResult> fit;
+  std::optional<FreeRotation> free;
 };
 
 SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& collision,
@@ -170,17 +171,29 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
   SeedRun run;
   absl::StatusOr<IsfResult> fit = RunIsf(gripper, scene.pyramid(), seed.X_CG, seed.width, o.isf);
   if (fit.ok() && fit->ok() && o.align_free_rotation) {
+    run.free = FreeRotationOfFit(gripper, scene.pyramid(), *fit, o.isf, o.free_rotation);
+  }
+  if (run.free) {
+    absl::StatusOr<std::vector<FreeRotationMember>> aligned =
+        TurnAboutFreeRotation(gripper, scene.pyramid(), *fit, *run.free,
+                              o.explorer.pose.approach_axis_C, {0.0}, o.isf, o.free_rotation);
     if (o.free_rotation_tilt_step > 0.0 && o.free_rotation_max_tilt > 0.0) run.fit = *fit;
-    fit = AlignFreeRotation(gripper, scene.pyramid(), *fit, o.explorer.pose.approach_axis_C, o.isf,
-                            o.free_rotation);
+    if (!aligned.ok()) {
+      fit = aligned.status();
+    } else if (!aligned->empty()) {
+      fit = std::move(aligned->front().fit);
+    }
   }
   run.aligned = Check(gripper, collision, scene, o, seed, std::move(fit));
   return run;
 }
 
 // Whether a seed's tilted members may add a grasp: its aligned fit gave a new grasp, or fitted
-// well and failed only on a collision or the reach, which another approach may avoid. (They are
-// the aligned fit turned: where it fits poorly, so do they; where it was a duplicate, so are they.)
+// well and failed only on a collision or the reach, which another approach may avoid. Members
+// are the aligned fit turned: where it fits poorly, so do they. Seeds whose aligned fit was a
+// duplicate are left out to save the checks (checking them too, with polishing, gave 14 / 14 /
+// 15 parts with >= 10 grasps over plan seeds 1-3 instead of 14 / 12 / 12, but 84.7 % passing
+// instead of 86.7 %, and tripled BM_PlanSingleObject).
 bool WorthTilting(const SeedRun& run, bool new_grasp) {
   if (!run.fit) return false;
   if (run.aligned.accepted) return new_grasp;
@@ -188,11 +201,12 @@ bool WorthTilting(const SeedRun& run, bool new_grasp) {
 }
 
 // The tilted members of the seed's free-rotation family (±step, ±2·step, ... up to max_tilt),
-// each checked; empty when the fit has no free rotation.
+// each checked.
 std::vector<SeedEvaluation> TiltedMembers(const GripperModel& gripper,
                                           const GripperCollisionVolume& collision,
                                           const PlanningScene& scene, const PlannerOptions& o,
-                                          const Seed& seed, const IsfResult& fit) {
+                                          const Seed& seed, const IsfResult& fit,
+                                          const FreeRotation& free) {
   std::vector<double> tilts;
   for (double t = o.free_rotation_tilt_step; t <= o.free_rotation_max_tilt + 1e-9;
        t += o.free_rotation_tilt_step) {
@@ -201,8 +215,8 @@ std::vector<SeedEvaluation> TiltedMembers(const GripperModel& gripper,
   }
   std::vector<SeedEvaluation> members;
   absl::StatusOr<std::vector<FreeRotationMember>> family =
-      TurnAboutFreeRotation(gripper, scene.pyramid(), fit, o.explorer.pose.approach_axis_C, tilts,
-                            o.isf, o.free_rotation);
+      TurnAboutFreeRotation(gripper, scene.pyramid(), fit, free, o.explorer.pose.approach_axis_C,
+                            tilts, o.isf, o.free_rotation);
   if (!family.ok()) return members;
   for (FreeRotationMember& member : *family) {
     members.push_back(Check(gripper, collision, scene, o, seed, std::move(member.fit)));
@@ -422,7 +436,8 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
       parallel(static_cast<int>(tilt.size()), [&](int k) {
         const size_t i = static_cast<size_t>(tilt[static_cast<size_t>(k)]);
         if (!cancelled()) {
-          tilted[i] = TiltedMembers(gripper, collision, scene, o, seeds[i], *runs[i].fit);
+          tilted[i] =
+              TiltedMembers(gripper, collision, scene, o, seeds[i], *runs[i].fit, *runs[i].free);
         }
       });
     }

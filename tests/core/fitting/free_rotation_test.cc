@@ -94,7 +94,12 @@ TEST(FreeRotationTest, FamilyMembersTiltTheApproachByTheirAngleAndKeepTheFit) {
   ASSERT_TRUE(fit.ok() && fit->ok());
   const double step = 20.0 * M_PI / 180.0;
 
-  const auto family = TurnAboutFreeRotation(testing::DefaultGripper(), scene, *fit,
+  const std::optional<FreeRotation> free =
+      FreeRotationOfFit(testing::DefaultGripper(), scene, *fit);
+  ASSERT_TRUE(free.has_value());
+  EXPECT_GT(std::abs(free->axis.x()), 0.99);  // The shaft's axis.
+
+  const auto family = TurnAboutFreeRotation(testing::DefaultGripper(), scene, *fit, *free,
                                             Eigen::Vector3d::UnitZ(), {0.0, step, -step});
 
   ASSERT_TRUE(family.ok()) << family.status();
