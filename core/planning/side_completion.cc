@@ -214,9 +214,9 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
   // Pass 2: each boundary point's wall lies on the line fitted through the boundary points
   // around it facing about the same way (grid steps would make a slanted edge a staircase):
   // those within long_edge_fit_radius when they lie on a line within max_line_rms, else those
-  // within edge_fit_radius. It is moved out by edge_offset (the last point seen on a top face
-  // lies inside its true edge), normal perpendicular to that line, toward the cliff. A corner
-  // (no dominant direction) keeps the gap's direction.
+  // within edge_fit_radius under the same limit. It is moved out by edge_offset (the last point
+  // seen on a top face lies inside its true edge), normal perpendicular to that line, toward the
+  // cliff. A corner (no dominant direction) keeps the gap's direction.
   const double cos_same_side = std::cos(options.max_edge_turn);
   std::vector<Eigen::Vector3d> points, normals;
   std::vector<int32_t> labels;

@@ -33,9 +33,10 @@ struct SideCompletionOptions {
   /// sides (a hex's sides turn 60°), radians.
   double max_edge_turn = std::numbers::pi / 4.0;  // 45°
   /// A wall lies on the line fitted through the boundary points (facing the same side) within
-  /// this radius, metres.
+  /// this radius, metres, when they lie on a line within max_line_rms (else it keeps the
+  /// boundary gap's direction) ...
   double edge_fit_radius = 0.004;
-  /// ... or within this radius when those lie on a line within max_line_rms, metres: a wall
+  /// ... or within this radius, tried first, under the same limit, metres: a wall
   /// along a straight edge then takes its direction from the edge's length, not from the few
   /// jittery points next to it (on a square tube 337 of 1300 side-wall points were more than 10°
   /// off, 48 with it).
