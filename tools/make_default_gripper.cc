@@ -3,7 +3,7 @@
 // electric parallel gripper. The YAML beside the meshes is written by hand; this tool only makes
 // the finger bodies and their contact faces, in the gripper frame G at the reference width.
 //
-//   make_default_gripper OUT_DIR
+//   make_default_gripper [--design groove|flat|bore] OUT_DIR
 //
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
 // kGrooveRadius about the x axis through the grasp centre, cut kGrooveDepth deep into the inner
@@ -42,6 +42,17 @@ constexpr double kFlatTipZ = 0.006;
 constexpr double kPadHeight = 0.014;
 constexpr double kPadRelief = 0.002;
 constexpr double kFlatTipChamfer = 0.002;
+// Bore design (grippers/bore, an internal grip): each finger is a thin blade whose outer face
+// is a convex arc of radius kBoreReferenceWidth / 2 about the z axis, kBoreHalfChord either side
+// of the y axis, from the fingertip up kBoreBandHeight; above the band the blade is set back so
+// only the band touches a bore. The blades go into a bore closed and open against its wall.
+constexpr double kBoreReferenceWidth = 0.012;  // Arc apex to arc apex: a 12 mm bore fits both.
+constexpr double kBoreHalfChord = 0.0035;
+constexpr double kBoreThickness = 0.0025;  // Arc apex to the blade's back (toward the centre).
+constexpr double kBoreTipZ = 0.004;
+constexpr double kBoreBandHeight = 0.008;
+constexpr double kBoreRelief = 0.0015;  // Above the band: the apex set back by this much.
+constexpr double kBoreUpperHalfChord = 0.003;
 
 struct FingerGeometry {
   std::vector<Eigen::Vector2d> outline;  // (y, z), counter-clockwise.
@@ -103,6 +114,21 @@ FingerGeometry Mirror(const FingerGeometry& g) {
   return m;
 }
 
+// Writes a finger's body and contact meshes as DIR/finger_SIDE_{body,contact}.stl; 0 or 1.
+int WriteFingerMeshes(const std::filesystem::path& dir, const std::string& side,
+                      const fitgrasp::TriangleMesh& body, const fitgrasp::TriangleMesh& contact) {
+  for (const auto& [name, mesh] : {std::pair{"body", &body}, std::pair{"contact", &contact}}) {
+    const std::string path = (dir / ("finger_" + side + "_" + name + ".stl")).string();
+    const absl::Status status = fitgrasp::SaveMeshStl(path, *mesh);
+    if (!status.ok()) {
+      std::fprintf(stderr, "%s\n", std::string(status.message()).c_str());
+      return 1;
+    }
+    std::printf("wrote %s (%d triangles)\n", path.c_str(), mesh->num_triangles());
+  }
+  return 0;
+}
+
 int Write(const std::filesystem::path& dir, const std::string& side, const FingerGeometry& g) {
   // (u, v, w) = (y, z, x): y × z = x.
   const Eigen::Vector3d u = Eigen::Vector3d::UnitY();
@@ -115,16 +141,55 @@ int Write(const std::filesystem::path& dir, const std::string& side, const Finge
   }
   const fitgrasp::TriangleMesh contact =
       fitgrasp::ExtrudePolyline(g.groove, -kPadHalfWidth, kPadHalfWidth, u, v);
-  for (const auto& [name, mesh] : {std::pair{"body", *body}, std::pair{"contact", contact}}) {
-    const std::string path = (dir / ("finger_" + side + "_" + name + ".stl")).string();
-    const absl::Status status = fitgrasp::SaveMeshStl(path, mesh);
-    if (!status.ok()) {
-      std::fprintf(stderr, "%s\n", std::string(status.message()).c_str());
-      return 1;
-    }
-    std::printf("wrote %s (%d triangles)\n", path.c_str(), mesh.num_triangles());
+  return WriteFingerMeshes(dir, side, *body, contact);
+}
+
+// The bore design's +y finger: cross-sections in the (x, y) plane, extruded along z.
+struct BladeGeometry {
+  std::vector<Eigen::Vector2d> band;   // (x, y) outline of the contact band, counter-clockwise.
+  std::vector<Eigen::Vector2d> upper;  // (x, y) outline of the set-back blade above it.
+  std::vector<Eigen::Vector2d> arc;    // (x, y) contact arc, walked counter-clockwise.
+};
+
+BladeGeometry PositiveBlade() {
+  const double radius = 0.5 * kBoreReferenceWidth;
+  const double back = radius - kBoreThickness;
+  BladeGeometry g;
+  g.band = {{-kBoreHalfChord, back}, {kBoreHalfChord, back}};
+  for (int i = 0; i <= kArcSegments; ++i) {
+    const double x = kBoreHalfChord - 2.0 * kBoreHalfChord * i / kArcSegments;
+    g.arc.emplace_back(x, std::sqrt(radius * radius - x * x));
   }
-  return 0;
+  g.band.insert(g.band.end(), g.arc.begin(), g.arc.end());
+  const double top = radius - kBoreRelief;
+  g.upper = {{-kBoreUpperHalfChord, back},
+             {kBoreUpperHalfChord, back},
+             {kBoreUpperHalfChord, top},
+             {-kBoreUpperHalfChord, top}};
+  return g;
+}
+
+// Mirror y -> -y in the (x, y) plane, keeping the walk counter-clockwise.
+std::vector<Eigen::Vector2d> MirrorY(const std::vector<Eigen::Vector2d>& path) {
+  std::vector<Eigen::Vector2d> m;
+  for (auto it = path.rbegin(); it != path.rend(); ++it) m.emplace_back(it->x(), -it->y());
+  return m;
+}
+
+int WriteBlade(const std::filesystem::path& dir, const std::string& side, const BladeGeometry& g) {
+  // (u, v, w) = (x, y, z).
+  const double band_top = kBoreTipZ - kBoreBandHeight;
+  auto band = fitgrasp::ExtrudePolygon(g.band, band_top, kBoreTipZ);
+  auto upper = fitgrasp::ExtrudePolygon(g.upper, kRootZ, band_top);
+  if (!band.ok() || !upper.ok()) {
+    std::fprintf(stderr, "finger %s: %s\n", side.c_str(),
+                 std::string((band.ok() ? upper.status() : band.status()).message()).c_str());
+    return 1;
+  }
+  fitgrasp::TriangleMesh body = *band;
+  fitgrasp::AppendMesh(*upper, &body);
+  const fitgrasp::TriangleMesh contact = fitgrasp::ExtrudePolyline(g.arc, band_top, kBoreTipZ);
+  return WriteFingerMeshes(dir, side, body, contact);
 }
 
 }  // namespace
@@ -132,14 +197,22 @@ int Write(const std::filesystem::path& dir, const std::string& side, const Finge
 int main(int argc, char** argv) {
   const bool flat =
       argc == 4 && std::string(argv[1]) == "--design" && std::string(argv[2]) == "flat";
+  const bool bore =
+      argc == 4 && std::string(argv[1]) == "--design" && std::string(argv[2]) == "bore";
   const bool groove = argc == 2 || (argc == 4 && std::string(argv[1]) == "--design" &&
                                     std::string(argv[2]) == "groove");
-  if (!flat && !groove) {
-    std::fprintf(stderr, "usage: %s [--design groove|flat] OUT_DIR\n", argv[0]);
+  if (!flat && !groove && !bore) {
+    std::fprintf(stderr, "usage: %s [--design groove|flat|bore] OUT_DIR\n", argv[0]);
     return 2;
   }
   const std::filesystem::path dir(argv[argc - 1]);
   std::filesystem::create_directories(dir);
+  if (bore) {
+    const BladeGeometry positive = PositiveBlade();
+    const BladeGeometry negative{MirrorY(positive.band), MirrorY(positive.upper),
+                                 MirrorY(positive.arc)};
+    return WriteBlade(dir, "negative", negative) | WriteBlade(dir, "positive", positive);
+  }
   const FingerGeometry positive = flat ? PositiveFlatFinger() : PositiveFinger();
   return Write(dir, "negative", Mirror(positive)) | Write(dir, "positive", positive);
 }

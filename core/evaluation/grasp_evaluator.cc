@@ -182,7 +182,9 @@ std::vector<CollisionHit> GraspEvaluator::Impl::Hits(const GroundTruthScene& sce
 
 void GraspEvaluator::Impl::CheckApproach(const GroundTruthScene& scene,
                                          GraspVerdict* verdict) const {
-  const double allowance = 2.0 * gripper.spec().contact_allowance;
+  // Widths released by the allowance: wider for an external grip, narrower for an internal one.
+  const double sign = gripper.release_sign();
+  const double allowance = sign * 2.0 * gripper.spec().contact_allowance;
   const double open = verdict->approach_width;
   const double step = options.sweep_step;
   const int approach_steps = static_cast<int>(std::ceil(options.approach_distance / step));
@@ -198,9 +200,10 @@ void GraspEvaluator::Impl::CheckApproach(const GroundTruthScene& scene,
     }
   }
   // Closing: each finger moves by half the width change, so width steps of 2·step.
-  const int closing_steps = static_cast<int>(std::ceil((open - verdict->width) / (2.0 * step)));
+  const int closing_steps =
+      static_cast<int>(std::ceil(sign * (open - verdict->width) / (2.0 * step)));
   for (int k = 0; k < closing_steps; ++k) {
-    const double w = open - 2.0 * step * k;
+    const double w = open - sign * 2.0 * step * k;
     std::vector<CollisionHit> hits =
         Hits(scene, verdict->X_WG, w + allowance, kFingerParts, CollisionPhase::kClosing, w);
     if (!hits.empty()) {
@@ -380,13 +383,16 @@ absl::StatusOr<GraspVerdict> GraspEvaluator::EvaluateInWorld(
   v.width = width;
   v.width_in_range =
       width >= m.gripper.min_width() - kWidthSlack && width <= m.gripper.max_width() + kWidthSlack;
-  v.approach_width = std::max(
-      width,
-      std::min(pregrasp_width.value_or(width + m.options.approach_opening), m.gripper.max_width()));
+  // The approach opening, released from the part's side (wider for an external grip, narrower
+  // for an internal one) and within the stroke.
+  const double sign = m.gripper.release_sign();
+  const double requested = pregrasp_width.value_or(width + sign * m.options.approach_opening);
+  v.approach_width = sign > 0.0 ? std::max(width, std::min(requested, m.gripper.max_width()))
+                                : std::min(width, std::max(requested, m.gripper.min_width()));
   // (a) The contact faces may sink up to contact_allowance: check the fingers retreated by it
-  // (jaw width + 2·allowance); the palm and wrist do not depend on the width.
-  v.hits = m.Hits(scene, X_WG, width + 2.0 * m.gripper.spec().contact_allowance, kAllGripperParts,
-                  CollisionPhase::kGrasp, 0.0);
+  // (jaw width ± 2·allowance); the palm and wrist do not depend on the width.
+  v.hits = m.Hits(scene, X_WG, width + sign * 2.0 * m.gripper.spec().contact_allowance,
+                  kAllGripperParts, CollisionPhase::kGrasp, 0.0);
   v.collision_free = v.hits.empty();
   if (m.options.approach_distance > 0.0) m.CheckApproach(scene, &v);
   // (b) and (c).

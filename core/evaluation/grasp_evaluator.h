@@ -32,7 +32,8 @@ struct GraspEvaluationOptions {
   double approach_distance = 0.10;
   /// The jaws approach this much wider than the planned width (m, >= 0, clamped to the
   /// gripper's max width) and then close: wrap-around fingertips such as the default gripper's
-  /// grooves cannot slide onto a part at the final width.
+  /// grooves cannot slide onto a part at the final width. An internal grip approaches this much
+  /// narrower (at least its min width) and opens.
   double approach_opening = 0.010;
   /// Largest motion of any gripper point between two checked poses of the approach and closing
   /// sweeps (m, > 0).

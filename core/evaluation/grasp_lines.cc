@@ -83,9 +83,10 @@ absl::StatusOr<PlannedGrasp> ParseGrasp(const json& object, const LineReader& r)
   g.width = *width;
   absl::StatusOr<std::optional<double>> pregrasp = r.OptionalNumber(object, "pregrasp_width");
   if (!pregrasp.ok()) return pregrasp.status();
-  if (pregrasp->has_value() && !(**pregrasp >= g.width)) {
-    return r.Error(absl::StrCat("field 'pregrasp_width' (", **pregrasp, " m) must be >= width (",
-                                g.width, " m)"));
+  // Wider than `width` for an external grip, narrower for an internal one (the evaluator
+  // knows the gripper and ignores an opening on the wrong side).
+  if (pregrasp->has_value() && !(**pregrasp > 0.0)) {
+    return r.Error(absl::StrCat("field 'pregrasp_width' (", **pregrasp, " m) must be > 0"));
   }
   g.pregrasp_width = *pregrasp;
   absl::StatusOr<std::optional<double>> fit_error = r.OptionalNumber(object, "fit_error");

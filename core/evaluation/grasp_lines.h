@@ -16,8 +16,9 @@ struct PlannedGrasp {
   /// normalised.
   Eigen::Isometry3d X_CG = Eigen::Isometry3d::Identity();
   double width = 0.0;  ///< Jaw width, m.
-  /// Jaw opening during the approach, m (the planner's `pregrasp_width`; >= width). When absent
-  /// the evaluator opens by GraspEvaluationOptions::approach_opening.
+  /// Jaw width during the approach, m (the planner's `pregrasp_width`): wider than `width` for an
+  /// external grip, narrower for an internal one. When absent the evaluator releases by
+  /// GraspEvaluationOptions::approach_opening.
   std::optional<double> pregrasp_width;
   std::optional<double> fit_error;
   std::optional<bool> collision_free;
@@ -31,11 +32,11 @@ inline constexpr double kQuaternionNormTolerance = 1e-3;
 
 /// Parses JSON lines: one object per line with `position` [3], `quaternion_wxyz` [4] (norm
 /// within kQuaternionNormTolerance of 1) and `width` (> 0), optionally `pregrasp_width`
-/// (>= width), `fit_error`, `collision_free`, `score`, `rank`; other keys are ignored, blank lines
+/// (> 0), `fit_error`, `collision_free`, `score`, `rank`; other keys are ignored, blank lines
 /// and any object with a `summary` key are skipped. `source` names the text in errors. Errors
 /// (kInvalidArgument) read "SOURCE:LINE: ..." and name the field: not JSON, not an object, missing
 /// or non-numeric field, NaN (JSON null) or infinite value, wrong array length, non-unit
-/// quaternion, width <= 0, pregrasp_width < width.
+/// quaternion, width <= 0, pregrasp_width <= 0.
 absl::StatusOr<std::vector<PlannedGrasp>> ParseGraspLines(const std::string& text,
                                                           const std::string& source);
 

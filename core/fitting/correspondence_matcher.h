@@ -43,7 +43,7 @@ enum class MatchStatus {
 /// Surviving finger-sample / object-point pairs, one per column, in the scene frame.
 struct Correspondences {
   Eigen::Matrix3Xd p;                      ///< Finger sample positions p̂.
-  Eigen::Matrix3Xd n_f;                    ///< Finger sample normals n̂ (into the grasp).
+  Eigen::Matrix3Xd n_f;                    ///< Finger sample normals n̂ (toward the part).
   Eigen::Matrix3Xd q;                      ///< Matched object points.
   Eigen::Matrix3Xd n_q;                    ///< Their normals (out of the object).
   Eigen::VectorXd side;                    ///< Finger side of each pair, −1 or +1.

@@ -39,6 +39,9 @@ std::optional<FreeRotation> FindFreeRotation(const Correspondences& c, double ma
 
 namespace {
 
+// A free axis within this of the preferred approach only spins the grasp about it, rad (1°).
+constexpr double kSpinAxisAngle = 0.017453292519943295;
+
 // `fit` turned by `angle` about `free`, scored there (if `polish`, polished with level-0 ISF when
 // its error grew); nullopt when the turned fit is lost or worse than `max_error`.
 absl::StatusOr<std::optional<IsfResult>> TurnFit(const GripperModel& gripper,
@@ -96,8 +99,11 @@ absl::StatusOr<std::vector<FreeRotationMember>> TurnAboutFreeRotation(
   const Eigen::Vector3d a = preferred_approach_C.normalized();
   const Eigen::Vector3d z = fit.X_CG.linear().col(2);
   const Eigen::Vector3d z_perp = z - z.dot(free.axis) * free.axis;
-  if (z_perp.norm() < 1e-6) return members;
-  const double theta = std::atan2(free.axis.cross(z_perp).dot(a), z_perp.dot(a));
+  // About an axis along the preferred approach no turn changes the approach angle: the members
+  // only spin (from ISF's orientation).
+  const double theta = std::abs(free.axis.dot(a)) > std::cos(kSpinAxisAngle)
+                           ? 0.0
+                           : std::atan2(free.axis.cross(z_perp).dot(a), z_perp.dot(a));
   const double max_error =
       std::max(options.max_error_growth * fit.fit_error, fit.fit_error + options.error_slack);
   for (const double tilt : tilts_rad) {

@@ -64,8 +64,8 @@ std::optional<FreeRotation> FreeRotationOfFit(const GripperModel& gripper,
 /// member per entry of `tilts_rad`: `fit` turned about `free` (FreeRotationOfFit) to the aligned
 /// orientation of AlignFreeRotation and then by that signed angle more (polished only if
 /// options.polish_tilted), kept only if its fit error stays within AlignFreeRotation's bounds
-/// (else left out). A tilt of 0 always gives a member: AlignFreeRotation's fit. Empty when
-/// `free` is along the approach (no turn changes it).
+/// (else left out). A tilt of 0 always gives a member: AlignFreeRotation's fit. About an axis
+/// along the approach the turns spin the grasp about it (the aligned fit is then `fit`).
 struct FreeRotationMember {
   double tilt = 0.0;  ///< Signed turn from the aligned orientation, rad.
   IsfResult fit;

@@ -1,5 +1,6 @@
 #include "core/gripper/gripper_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <utility>
@@ -50,8 +51,8 @@ absl::Status ValidateWidths(const GripperSpec& spec) {
 
 namespace internal {
 
-absl::StatusOr<PointCloud> SampleContactFaces(const FingerSpec& finger, double spacing,
-                                              uint64_t seed) {
+absl::StatusOr<PointCloud> SampleContactFaces(const FingerSpec& finger, GripKind grip,
+                                              double spacing, uint64_t seed) {
   auto sampled = SampleMeshSurface(finger.contact, {.spacing = spacing, .seed = seed});
   if (!sampled.ok()) {
     return absl::InvalidArgumentError(
@@ -62,12 +63,15 @@ absl::StatusOr<PointCloud> SampleContactFaces(const FingerSpec& finger, double s
         absl::StrCat("contact surface too small to sample: ", sampled->size(),
                      " samples at spacing ", spacing, " m, at least 3 are needed"));
   }
-  // Contact normals must point into the grasp: toward −side·y.
-  const double inward = (sampled->normals.row(1).sum() * -finger.side) / sampled->size();
-  if (!(inward > 0.05)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("contact normals point away from the grasp (mean inward component ", inward,
-                     "); flip the contact mesh's triangle winding"));
+  // Contact normals must point toward the part: into the grasp (toward −side·y) for an
+  // external grip, out of it for an internal one.
+  const double toward_part = (grip == GripKind::kInternal ? 1.0 : -1.0) * finger.side *
+                             sampled->normals.row(1).sum() / sampled->size();
+  if (!(toward_part > 0.05)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "contact normals point away from the part (mean component toward it ", toward_part,
+        grip == GripKind::kInternal ? ", an internal grip: out of the grasp" : ", into the grasp",
+        "); flip the contact mesh's triangle winding"));
   }
   return sampled;
 }
@@ -93,8 +97,8 @@ absl::StatusOr<GripperModel> GripperModel::Create(GripperSpec spec,
       return absl::InvalidArgumentError(
           absl::StrCat("gripper '", spec.name, "': finger '", finger.name, "' has no body mesh"));
     }
-    auto sampled =
-        internal::SampleContactFaces(finger, spec.contact_spacing, options.sampling_seed + f);
+    auto sampled = internal::SampleContactFaces(finger, spec.grip, spec.contact_spacing,
+                                                options.sampling_seed + f);
     if (!sampled.ok()) {
       return absl::InvalidArgumentError(absl::StrCat(
           "gripper '", spec.name, "': finger '", finger.name, "' ", sampled.status().message()));
@@ -145,6 +149,12 @@ Eigen::Matrix3Xd GripperModel::ContactPointsAtWidth(int level, double width) con
   Eigen::Matrix3Xd p = s.p_GP;
   p.row(1) += (0.5 * (width - spec_.reference_width)) * s.side.transpose();
   return p;
+}
+
+double GripperModel::ApproachWidth(double width, double clearance) const {
+  const double released = width + release_sign() * 2.0 * clearance;
+  return release_sign() > 0.0 ? std::min(spec_.max_width, std::max(width, released))
+                              : std::max(spec_.min_width, std::min(width, released));
 }
 
 Eigen::Isometry3d GripperModel::FingerOffset(int index, double width) const {

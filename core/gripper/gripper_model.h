@@ -13,7 +13,7 @@ namespace fitgrasp {
 /// Contact-surface samples of both fingers at one pyramid level, at the reference width, in G.
 struct ContactSamples {
   Eigen::Matrix3Xd p_GP;  ///< Sample positions.
-  Eigen::Matrix3Xd n_G;   ///< Unit normals pointing into the grasp.
+  Eigen::Matrix3Xd n_G;   ///< Unit normals toward the part (into the grasp; out, gripping inside).
   Eigen::VectorXd side;   ///< −1 or +1 per sample: which finger it belongs to.
   int count(int finger_side) const {
     return static_cast<int>((side.array() == finger_side).count());
@@ -43,6 +43,13 @@ class GripperModel {
   double min_width() const { return spec_.min_width; }
   double max_width() const { return spec_.max_width; }
   double initial_width() const { return spec_.initial_width; }
+  GripKind grip() const { return spec_.grip; }
+  /// +1 when opening the jaws takes the contact faces off the part (an external grip), −1 when
+  /// closing them does (internal).
+  double release_sign() const { return spec_.grip == GripKind::kInternal ? -1.0 : 1.0; }
+  /// The jaw width for the approach to a grasp at `width`: released by `clearance` per side
+  /// (opened for an external grip, closed for an internal one), within [d_min, d_max].
+  double ApproachWidth(double width, double clearance) const;
   int num_levels() const { return static_cast<int>(levels_.size()); }
   /// How far the fingertips reach beyond the origin along the approach (+z_G), metres: the
   /// largest z of a finger body vertex.

@@ -17,9 +17,10 @@ inline constexpr double kMaxContactSpacing = 0.02;    // m
 inline constexpr double kMaxContactAllowance = 0.01;  // m
 
 /// Samples `finger.contact` at `spacing` (seeded by `seed`) and checks the result: at least 3
-/// samples, normals pointing into the grasp (toward −side·y on average). kInvalidArgument
-/// otherwise; the message names neither the gripper nor the finger (callers add them).
-absl::StatusOr<PointCloud> SampleContactFaces(const FingerSpec& finger, double spacing,
-                                              uint64_t seed);
+/// samples, normals pointing toward the part on average (−side·y for an external grip, +side·y
+/// for an internal one). kInvalidArgument otherwise; the message names neither the gripper nor
+/// the finger (callers add them).
+absl::StatusOr<PointCloud> SampleContactFaces(const FingerSpec& finger, GripKind grip,
+                                              double spacing, uint64_t seed);
 
 }  // namespace fitgrasp::internal

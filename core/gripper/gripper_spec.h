@@ -26,13 +26,23 @@ struct GripperCylinder {
   Eigen::Isometry3d X_GC = Eigen::Isometry3d::Identity();
 };
 
+/// Which way the jaws hold a part.
+enum class GripKind {
+  kExternal,  ///< Fingers close on the part from outside (contact faces face each other).
+  /// Fingers go into a bore and open against its wall (contact faces face away from each other):
+  /// rings, nuts, washers, bushings.
+  kInternal,
+};
+
 /// One finger: its whole body (collision) and its designed contact faces, both in G as drawn at
 /// the spec's `reference_width`.
 struct FingerSpec {
   std::string name;
-  int side = -1;         ///< -1: finger 1 on the -y side; +1: finger 2 on +y.
-  TriangleMesh body;     ///< Closed finger body, outward normals.
-  TriangleMesh contact;  ///< Designed contact faces, normals pointing into the grasp.
+  int side = -1;      ///< -1: finger 1 on the -y side; +1: finger 2 on +y.
+  TriangleMesh body;  ///< Closed finger body, outward normals.
+  /// Designed contact faces, normals pointing out of the finger toward the part: into the grasp
+  /// (toward −side·y) for an external grip, away from it (+side·y) for an internal one.
+  TriangleMesh contact;
 };
 
 /// Everything that describes a customized parallel-jaw gripper, in the gripper frame G:
@@ -42,10 +52,14 @@ struct FingerSpec {
 struct GripperSpec {
   std::string name;
   std::string description;
-  double min_width = 0.01;            ///< d_min.
-  double max_width = 0.03;            ///< d_max.
-  double initial_width = 0.02;        ///< d0, ISF's starting width.
-  double reference_width = 0.02;      ///< The width at which the finger meshes are drawn.
+  double min_width = 0.01;        ///< d_min.
+  double max_width = 0.03;        ///< d_max.
+  double initial_width = 0.02;    ///< d0, ISF's starting width.
+  double reference_width = 0.02;  ///< The width at which the finger meshes are drawn.
+  /// External: the jaws open for the approach and close to grip. Internal: they close for the
+  /// approach (into the bore) and open to grip. Width is the distance between the contact faces
+  /// either way.
+  GripKind grip = GripKind::kExternal;
   std::array<FingerSpec, 2> fingers;  ///< [0] side −1, [1] side +1.
   std::vector<GripperBox> palm_boxes;
   std::vector<TriangleMesh> palm_meshes;

@@ -150,7 +150,7 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
   FITGRASP_RETURN_IF_ERROR(
       r.CheckKeys(root, "",
                   {"format_version", "name", "description", "units", "frame", "width", "fingers",
-                   "palm", "wrist", "flange", "sampling", "collision", "planner"}));
+                   "grip", "palm", "wrist", "flange", "sampling", "collision", "planner"}));
   FITGRASP_ASSIGN_OR_RETURN(const double version,
                             r.Number(root, "format_version", "format_version", std::nullopt));
   if (version != kFormatVersion) {
@@ -175,6 +175,14 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
     scale = 0.001;
   } else if (units != "m") {
     return r.Error(root["units"], "units", absl::StrCat("expected 'm' or 'mm', got '", units, "'"));
+  }
+
+  FITGRASP_ASSIGN_OR_RETURN(const std::string grip, r.String(root, "grip", "grip", "external"));
+  if (grip == "internal") {
+    spec.grip = GripKind::kInternal;
+  } else if (grip != "external") {
+    return r.Error(root["grip"], "grip",
+                   absl::StrCat("expected 'external' or 'internal', got '", grip, "'"));
   }
 
   // The CAD frame U the file is written in, and its map into G.
@@ -378,8 +386,9 @@ absl::StatusOr<GripperSpec> ParseRoot(const YAML::Node& root, const Reader& r,
   // The contact faces must be samplable and face the grasp (GripperModel::Create samples them
   // again with its own seed; checking here ties a failure to the file, line and field).
   for (int index = 0; index < 2; ++index) {
-    const auto sampled = internal::SampleContactFaces(spec.fingers[index], spec.contact_spacing,
-                                                      GripperModelOptions{}.sampling_seed + index);
+    const auto sampled =
+        internal::SampleContactFaces(spec.fingers[index], spec.grip, spec.contact_spacing,
+                                     GripperModelOptions{}.sampling_seed + index);
     if (!sampled.ok()) {
       return r.Error(contact_nodes[index], contact_fields[index],
                      std::string(sampled.status().message()));
@@ -469,6 +478,8 @@ absl::Status SaveGripper(const GripperSpec& spec, const std::string& folder) {
   out << YAML::Key << "name" << YAML::Value << spec.name;
   out << YAML::Key << "description" << YAML::Value << spec.description;
   out << YAML::Key << "units" << YAML::Value << "m";
+  out << YAML::Key << "grip" << YAML::Value
+      << (spec.grip == GripKind::kInternal ? "internal" : "external");
   out << YAML::Key << "width" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "min" << YAML::Value << spec.min_width;
   out << YAML::Key << "max" << YAML::Value << spec.max_width;

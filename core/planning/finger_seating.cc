@@ -21,7 +21,7 @@ absl::StatusOr<IsfResult> SeatFingers(const GripperModel& gripper, const ScenePy
   std::array<std::vector<double>, 2> depths;
   for (int s = 0; s < samples.size(); ++s) {
     const Eigen::Vector3d c_C = fit.X_CG * Eigen::Vector3d(p_GP.col(s));
-    const Eigen::Vector3d n = samples.n_G.col(s);  // Into the grasp.
+    const Eigen::Vector3d n = samples.n_G.col(s);  // Toward the part.
     double deepest = 0.0;
     for (const Neighbor& nb : surface.index.WithinRadius(c_C, radius)) {
       const Eigen::Vector3d d =
@@ -47,14 +47,16 @@ absl::StatusOr<IsfResult> SeatFingers(const GripperModel& gripper, const ScenePy
     out[static_cast<size_t>(f)] = d[k];
   }
   if (out[0] <= 0.0 && out[1] <= 0.0) return fit;
-  // Finger −1 moves toward −y_G, finger +1 toward +y_G.
-  const double width = fit.width + out[0] + out[1];
+  // Each finger backs off the part: for an external grip finger −1 moves toward −y_G and
+  // finger +1 toward +y_G (the jaws open), for an internal one the other way (they close).
+  const double sign = gripper.release_sign();
+  const double width = fit.width + sign * (out[0] + out[1]);
   Eigen::Isometry3d X_CG = fit.X_CG;
-  X_CG.translation() += (0.5 * (out[1] - out[0])) * fit.X_CG.linear().col(1);
-  IsfResult seated =
-      RescoreMovedFit(gripper, scene, fit, X_CG, std::min(width, gripper.max_width()), isf_options);
+  X_CG.translation() += (sign * 0.5 * (out[1] - out[0])) * fit.X_CG.linear().col(1);
+  const double clamped = std::clamp(width, gripper.min_width(), gripper.max_width());
+  IsfResult seated = RescoreMovedFit(gripper, scene, fit, X_CG, clamped, isf_options);
   if (!seated.ok()) return fit;
-  seated.width_at_limit = width > gripper.max_width();
+  seated.width_at_limit = width != clamped;
   return seated;
 }
 

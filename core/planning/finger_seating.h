@@ -32,10 +32,11 @@ struct FingerSeatingOptions {
 /// Past the paper: a least-squares fit of a plane pad or a groove to a part of another shape
 /// (a flat pad on a round spacer, a groove on a thinner shaft) sinks the contact faces into the
 /// surface where it is closest, and the jaw would in fact stop where each finger first touches.
-/// Moves each finger out along the closing axis by its (robust) deepest penetration of the
-/// level-0 surface, so that the grasp stands where the fingers touch, then re-scores the fit
-/// there (EvaluateFit). Returns `fit` unchanged when nothing penetrates; the widened fit may
-/// exceed the gripper's stroke (width_at_limit is then set).
+/// Backs each finger off the part along the jaw axis (outward for an external grip, inward for
+/// an internal one) by its (robust) deepest penetration of the level-0 surface, so that the
+/// grasp stands where the fingers touch, then re-scores the fit there (EvaluateFit). Returns
+/// `fit` unchanged when nothing penetrates; a seated width beyond the stroke is clamped to it
+/// and width_at_limit is set.
 absl::StatusOr<IsfResult> SeatFingers(const GripperModel& gripper, const ScenePyramid& scene,
                                       const IsfResult& fit, const IsfOptions& isf_options,
                                       const FingerSeatingOptions& options = {});

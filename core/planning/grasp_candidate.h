@@ -28,8 +28,9 @@ struct GraspCandidate {
   int seed_index = -1;         ///< Which ISF start produced it.
   int region = -1;             ///< Explorer region (k-means cluster / detector box).
   double found_after_s = 0.0;  ///< Time since the request started.
-  /// Turn about the fit's free rotation from its aligned member, rad (0: the aligned member, or
-  /// the fit has no free rotation). See PlannerOptions::free_rotation_tilt_step.
+  /// Turn about the fit's free rotation from its aligned member, or spin about the approach axis
+  /// from the checked fit, rad (0: the fit itself). See PlannerOptions::free_rotation_tilt_step
+  /// and free_rotation_spin_step.
   double family_tilt = 0.0;
 };
 

@@ -138,8 +138,7 @@ CollisionVerdict SceneCollisionChecker::Check(const GripperCollisionVolume& grip
   const GripperModel& model = gripper.gripper();
   const double allowance = std::max(model.spec().contact_allowance, options.contact_allowance);
   const int needed = std::max(1, options.min_points);
-  const double open_width =
-      std::min(model.max_width(), std::max(width, width + 2.0 * options.pregrasp_clearance));
+  const double open_width = model.ApproachWidth(width, options.pregrasp_clearance);
   const Eigen::Isometry3d X_GC = X_CG.inverse();
   CollisionVerdict verdict;
   int point = -1;
@@ -176,16 +175,25 @@ CollisionVerdict SceneCollisionChecker::Check(const GripperCollisionVolume& grip
             &point)) {
       return hit(part.name, "approach");
     }
-    // Closing: fingers at intermediate widths between open and fitted.
+    // Closing: fingers at intermediate widths between open and fitted. For an internal grip, a
+    // point the fitted blade's contact face touches (within the allowance, as above) is the bore
+    // wall the blade opens onto, not an obstacle (a nut's noisy bore wall, 1.4-1.9 mm inside the
+    // fitted blades, failed 5 of 9 spun members here). An external grip keeps every point: on
+    // the 40 single-object scenes exempting them too gave 227 grasps, 193 passing ground truth,
+    // instead of 222 and 198.
     if (part.finger < 0) continue;
+    const bool opens_onto_contact = part.contact != nullptr && model.grip() == GripKind::kInternal;
     for (int k = 1; k <= options.closing_steps; ++k) {
       const double w = open_width + (width - open_width) * k / (options.closing_steps + 1.0);
       const double dy = model.FingerOffset(part.finger, w).translation().y();
       if (CountInBox(
               PosedBounds(Shifted(part.volume.bounds(), dy), X_CG, 0.0), needed,
               [&](int i) {
-                const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy, 0);
-                return part.volume.Contains(p);
+                const Eigen::Vector3d p_G = X_GC * points_.col(i);
+                if (!part.volume.Contains(p_G - Eigen::Vector3d(0, dy, 0))) return false;
+                return !opens_onto_contact ||
+                       ContactDistance(*part.contact, p_G - Eigen::Vector3d(0, dy_fit, 0)) >
+                           allowance;
               },
               &point)) {
         return hit(part.name, "closing");

@@ -17,9 +17,10 @@ namespace fitgrasp {
 struct CollisionCheckOptions {
   /// The straight approach: the gripper comes in along +z_G from this far back, metres.
   double approach_distance = 0.10;
-  /// Fingers approach opened by this much per side beyond the fitted width (clamped to d_max).
+  /// Fingers approach released by this much per side from the fitted width: opened (at most
+  /// d_max) for an external grip, closed (at least d_min) for an internal one.
   double pregrasp_clearance = 0.005;
-  /// Intermediate widths checked while the jaw closes from the pre-grasp width to the fit.
+  /// Intermediate widths checked while the jaw moves from the pre-grasp width to the fit.
   int closing_steps = 2;
   /// A part collides only when at least this many obstacle points are inside it: single
   /// flying pixels (sensor outliers) do not veto a grasp.

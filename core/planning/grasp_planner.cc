@@ -105,8 +105,7 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
   g.region = seed.region;
   g.approach_C = fit->X_CG.linear().col(2);
   g.approach_distance = o.collision.approach_distance;
-  g.pregrasp_width =
-      std::min(gripper.max_width(), fit->width + 2.0 * o.collision.pregrasp_clearance);
+  g.pregrasp_width = gripper.ApproachWidth(fit->width, o.collision.pregrasp_clearance);
   g.score = 1.0 / (1.0 + fit->fit_error / o.score_fit_error);
   if (fit->width_at_limit) {
     e.reason = "width_limit";
@@ -158,13 +157,24 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
 }
 
 // One seed: ISF, the fit turned toward the approach axis (as AlignFreeRotation), checked. Keeps
-// ISF's fit and its free rotation for the tilted members of the family, which are checked later
-// and only for seeds worth it (TiltedMembers).
+// ISF's fit and its free rotation, and the fit checked, for the family members (tilted or spun),
+// which are checked later and only for seeds worth it (FamilyMembers).
 struct SeedRun {
   SeedEvaluation aligned;
-  std::optional<IsfResult> fit;
-  std::optional<FreeRotation> free;
+  std::optional<IsfResult> fit;      ///< ISF's fit, when it has a free rotation.
+  std::optional<FreeRotation> free;  ///< Its free rotation.
+  std::optional<IsfResult> checked;  ///< The fit Check saw, when spins are on.
 };
+
+bool Tilting(const PlannerOptions& o) {
+  return o.free_rotation_tilt_step > 0.0 && o.free_rotation_max_tilt > 0.0;
+}
+
+// Whether the free rotation is about the fit's own approach (turning it spins the grasp).
+bool Spins(const FreeRotation& free, const IsfResult& fit, const PlannerOptions& o) {
+  return std::abs(free.axis.dot(fit.X_CG.linear().col(2))) >=
+         std::cos(o.free_rotation_spin_axis_angle);
+}
 
 SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& collision,
                  const PlanningScene& scene, const PlannerOptions& o, const Seed& seed) {
@@ -177,50 +187,77 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
     absl::StatusOr<std::vector<FreeRotationMember>> aligned =
         TurnAboutFreeRotation(gripper, scene.pyramid(), *fit, *run.free,
                               o.explorer.pose.approach_axis_C, {0.0}, o.isf, o.free_rotation);
-    if (o.free_rotation_tilt_step > 0.0 && o.free_rotation_max_tilt > 0.0) run.fit = *fit;
+    if (Tilting(o) && !Spins(*run.free, *fit, o)) run.fit = *fit;
     if (!aligned.ok()) {
       fit = aligned.status();
     } else if (!aligned->empty()) {
       fit = std::move(aligned->front().fit);
     }
   }
+  if (o.free_rotation_spin_step > 0.0 && fit.ok() && fit->ok()) run.checked = *fit;
   run.aligned = Check(gripper, collision, scene, o, seed, std::move(fit));
   return run;
 }
 
-// Whether a seed's tilted members may add a grasp: its aligned fit gave a new grasp, or fitted
+// Whether a seed's family members may add a grasp: its aligned fit gave a new grasp, or fitted
 // well and failed only on a collision or the reach, which another approach may avoid. Members
 // are the aligned fit turned: where it fits poorly, so do they. Seeds whose aligned fit was a
 // duplicate are left out to save the checks (checking them too, with polishing, gave 14 / 14 /
 // 15 parts with >= 10 grasps over plan seeds 1-3 instead of 14 / 12 / 12, but 84.7 % passing
 // instead of 86.7 %, and tripled BM_PlanSingleObject).
 bool WorthTilting(const SeedRun& run, bool new_grasp) {
-  if (!run.fit) return false;
+  if (!run.fit && !run.checked) return false;
   if (run.aligned.accepted) return new_grasp;
   return !run.aligned.grasp.collision_free || !run.aligned.grasp.reachable;
 }
 
-// The tilted members of the seed's free-rotation family (±step, ±2·step, ... up to max_tilt),
-// each checked.
-std::vector<SeedEvaluation> TiltedMembers(const GripperModel& gripper,
+// The family members of a seed's fit, each checked:
+// - tilted: ISF's fit turned about its free rotation (not along the approach) by ±step,
+//   ±2·step, ... up to max_tilt from the aligned orientation;
+// - spun: the checked fit turned about its own approach axis through the grasp point by step,
+//   2·step, ... over a half turn, kept where Check passes it. No stiffness test: on a ring held
+//   from inside, the estimated normals of a 16 mm bore made the spin look as stiff as a tilt
+//   (ratio 0.41 against 0.15).
+std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
                                           const GripperCollisionVolume& collision,
                                           const PlanningScene& scene, const PlannerOptions& o,
-                                          const Seed& seed, const IsfResult& fit,
-                                          const FreeRotation& free) {
-  std::vector<double> tilts;
-  for (double t = o.free_rotation_tilt_step; t <= o.free_rotation_max_tilt + 1e-9;
-       t += o.free_rotation_tilt_step) {
-    tilts.push_back(t);
-    tilts.push_back(-t);
-  }
+                                          const Seed& seed, const SeedRun& run) {
   std::vector<SeedEvaluation> members;
-  absl::StatusOr<std::vector<FreeRotationMember>> family =
-      TurnAboutFreeRotation(gripper, scene.pyramid(), fit, free, o.explorer.pose.approach_axis_C,
-                            tilts, o.isf, o.free_rotation);
-  if (!family.ok()) return members;
-  for (FreeRotationMember& member : *family) {
-    members.push_back(Check(gripper, collision, scene, o, seed, std::move(member.fit)));
-    members.back().grasp.family_tilt = member.tilt;
+  auto check = [&](const IsfResult& fit, const FreeRotation& free, const std::vector<double>& turns,
+                   const FreeRotationOptions& options) {
+    absl::StatusOr<std::vector<FreeRotationMember>> family =
+        TurnAboutFreeRotation(gripper, scene.pyramid(), fit, free, o.explorer.pose.approach_axis_C,
+                              turns, o.isf, options);
+    if (!family.ok()) return;
+    for (FreeRotationMember& member : *family) {
+      members.push_back(Check(gripper, collision, scene, o, seed, std::move(member.fit)));
+      members.back().grasp.family_tilt = member.tilt;
+    }
+  };
+  if (run.fit && run.free) {
+    std::vector<double> tilts;
+    for (double t = o.free_rotation_tilt_step; t <= o.free_rotation_max_tilt + 1e-9;
+         t += o.free_rotation_tilt_step) {
+      tilts.push_back(t);
+      tilts.push_back(-t);
+    }
+    check(*run.fit, *run.free, tilts, o.free_rotation);
+  }
+  if (run.checked) {
+    std::vector<double> spins;
+    const double turn = o.symmetric_fingers ? std::numbers::pi : 2.0 * std::numbers::pi;
+    for (double t = o.free_rotation_spin_step; t < turn - 0.5 * o.free_rotation_spin_step;
+         t += o.free_rotation_spin_step) {
+      spins.push_back(t);
+    }
+    const FreeRotation approach{.axis = o.explorer.pose.approach_axis_C.normalized(),
+                                .point = run.checked->X_CG.translation()};
+    // The fit error's normal term follows which estimated normals a turned finger meets: on a
+    // 16 mm nut bore the spun members' errors were 1.7-12x the original's at 76-100 % coverage.
+    // Check's own limits (RMS, coverage, collision) judge them instead; the score ranks them.
+    FreeRotationOptions any_error = o.free_rotation;
+    any_error.max_error_growth = std::numeric_limits<double>::infinity();
+    check(*run.checked, approach, spins, any_error);
   }
   return members;
 }
@@ -268,6 +305,13 @@ absl::Status Validate(const PlannerOptions& o) {
     return absl::InvalidArgumentError(
         absl::StrCat("free_rotation_tilt_step and free_rotation_max_tilt must be >= 0, got ",
                      o.free_rotation_tilt_step, " and ", o.free_rotation_max_tilt));
+  }
+  if (!(o.free_rotation_spin_step >= 0.0) || !(o.free_rotation_spin_axis_angle >= 0.0) ||
+      !(o.free_rotation_spin_axis_angle <= 0.5 * std::numbers::pi)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "free_rotation_spin_step must be >= 0 and free_rotation_spin_axis_angle in [0, pi/2], "
+        "got ",
+        o.free_rotation_spin_step, " and ", o.free_rotation_spin_axis_angle));
   }
   if (!(o.time_budget_s > 0.0)) {
     return absl::InvalidArgumentError(
@@ -436,8 +480,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
       parallel(static_cast<int>(tilt.size()), [&](int k) {
         const size_t i = static_cast<size_t>(tilt[static_cast<size_t>(k)]);
         if (!cancelled()) {
-          tilted[i] =
-              TiltedMembers(gripper, collision, scene, o, seeds[i], *runs[i].fit, *runs[i].free);
+          tilted[i] = FamilyMembers(gripper, collision, scene, o, seeds[i], runs[i]);
         }
       });
     }

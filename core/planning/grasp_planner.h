@@ -76,6 +76,15 @@ struct PlannerOptions {
   /// when the upright one is blocked or out of its reach. The step should exceed dedup_angle.
   double free_rotation_tilt_step = 0.3490658503988659;  ///< 20°.
   double free_rotation_max_tilt = 0.6981317007977318;   ///< 40°.
+  /// When the free axis is within free_rotation_spin_axis_angle of the fit's own approach (a
+  /// ring held from inside, a round part held upright), turning about it spins the grasp about
+  /// its approach instead of tilting it: the members are then spun by step, 2·step, ... over a
+  /// half turn (a full one with asymmetric fingers), rad; 0 = none. The step should exceed
+  /// dedup_angle (18° gives 10 grasps per fit). Off by default: on the 40 single-object scenes
+  /// with their shipped external grippers, 18° spins left 14 parts with >= 10 grasps and passed
+  /// 185 / 207 (off: 186 / 207) at up to twice the planning time; grippers/bore turns it on.
+  double free_rotation_spin_step = 0.0;
+  double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.
   /// The contact allowance of the collision test grows to this many times the fit's
   /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a
   /// 20 mm shaft on a stereo cloud (σ ≈ 0.6 mm) lost 85 of 200 fits to its own noisy points.
@@ -125,7 +134,7 @@ struct PlanResult {
       rejections;  ///< Reason -> count (isf:*, width_limit, collision:*, ...).
   int duplicates = 0;
   int skipped_seeds = 0;  ///< Seeds not run: they started on an accepted grasp.
-  /// Accepted grasps that are tilted members of a free-rotation family (counted in `grasps`).
+  /// Accepted grasps that are tilted or spun members of a family (counted in `grasps`).
   int tilted_grasps = 0;
   int input_points = 0;
   int scene_points = 0;

@@ -416,17 +416,24 @@ std::vector<Entry> BuildCatalogue() {
   AddTubesSpacersConnectors(&entries);
   AddProfilesAndBrackets(&entries);
   AddGearsHooksHandles(&entries);
-  // Round parts lying on their side sit in the default gripper's grooves; everything else is held
-  // by its flat sides, which the flat-pad fingertips are made for.
+  // Round parts lying on their side sit in the default gripper's grooves; nuts and rings lying
+  // flat with a 10-18 mm bore are held from inside by the bore gripper's blades; everything else
+  // is held by its flat sides, which the flat-pad fingertips are made for. (The M12 flange nut's
+  // 12 mm bore left the blades without force closure in 8 of 10 grasps: flat pads.)
   const std::set<std::string> grooved_categories = {"shaft", "stepped_shaft", "pin", "bolt"};
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
+  const std::set<std::string> bore_ids = {"hex_nut_m16", "hex_nut_m12", "bearing_ring_26x18x10",
+                                          "round_spacer_d20_l25"};
   for (Entry& entry : entries) {
     entry.info.grasp.p_OF *= kMm;
     entry.info.grasp.width *= kMm;
-    entry.info.gripper =
-        grooved_categories.count(entry.info.category) > 0 || grooved_ids.count(entry.info.id) > 0
-            ? "default"
-            : "flat_pad";
+    if (grooved_categories.count(entry.info.category) > 0 || grooved_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "default";
+    } else if (bore_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "bore";
+    } else {
+      entry.info.gripper = "flat_pad";
+    }
   }
   return entries;
 }

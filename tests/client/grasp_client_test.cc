@@ -162,9 +162,9 @@ TEST_F(GraspClientServerTest, ListsTheServersGrippers) {
   const auto grippers = client_->ListGrippers();
 
   ASSERT_THAT(grippers, IsOk());
-  ASSERT_EQ(grippers->size(), 2u);  // The shipped default and flat_pad, by name.
-  EXPECT_EQ((*grippers)[0].name, "default");
-  EXPECT_NEAR((*grippers)[0].min_width, 0.010, 1e-12);
+  ASSERT_EQ(grippers->size(), 3u);  // The shipped bore, default and flat_pad, by name.
+  EXPECT_EQ((*grippers)[1].name, "default");
+  EXPECT_NEAR((*grippers)[1].min_width, 0.010, 1e-12);
 }
 
 // `fitgrasp plan --server` prints what the in-process `fitgrasp plan` prints, timings aside.

@@ -21,14 +21,16 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
 
   const std::vector<GripperInfo> grippers = registry.List();
-  ASSERT_EQ(grippers.size(), 2u);  // grippers/default and grippers/flat_pad.
-  EXPECT_EQ(grippers[0].name, "default");
-  EXPECT_TRUE(grippers[0].is_default);
-  EXPECT_EQ(grippers[1].name, "flat_pad");
-  EXPECT_FALSE(grippers[1].is_default);
-  EXPECT_THAT(grippers[0].source, HasSubstr("file:"));
-  EXPECT_EQ(grippers[0].sha256.size(), 64u);
-  EXPECT_DOUBLE_EQ(grippers[0].max_width, 0.030);
+  ASSERT_EQ(grippers.size(), 3u);  // grippers/bore, grippers/default and grippers/flat_pad.
+  EXPECT_EQ(grippers[0].name, "bore");
+  EXPECT_FALSE(grippers[0].is_default);
+  EXPECT_EQ(grippers[1].name, "default");
+  EXPECT_TRUE(grippers[1].is_default);
+  EXPECT_EQ(grippers[2].name, "flat_pad");
+  EXPECT_FALSE(grippers[2].is_default);
+  EXPECT_THAT(grippers[1].source, HasSubstr("file:"));
+  EXPECT_EQ(grippers[1].sha256.size(), 64u);
+  EXPECT_DOUBLE_EQ(grippers[1].max_width, 0.030);
   EXPECT_THAT(registry.Find(""), IsOk());
 }
 
@@ -44,7 +46,7 @@ TEST(ModelRegistryTest, UploadedGripperHasTheChecksumOfTheSameFiles) {
 
   ASSERT_THAT(same, IsOk());
   ASSERT_THAT(other, IsOk());
-  EXPECT_EQ(same->sha256, from_files.List()[0].sha256);
+  EXPECT_EQ(same->sha256, from_files.List()[1].sha256);  // "default", after "bore".
   EXPECT_NE(other->sha256, same->sha256);
   EXPECT_EQ(same->source, "rpc");
   EXPECT_EQ(uploaded.num_grippers(), 2);
@@ -114,11 +116,11 @@ TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
 
   EXPECT_THAT(registry.Find("vacuum"),
               StatusIs(absl::StatusCode::kNotFound, HasSubstr("unknown gripper 'vacuum' (loaded: "
-                                                              "default, flat_pad)")));
-  // No configured default: the only gripper is the default, of two none is.
+                                                              "bore, default, flat_pad)")));
+  // No configured default: the only gripper is the default, of three none is.
   EXPECT_THAT(one.Find(""), IsOk());
   EXPECT_THAT(registry.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition,
-                                          HasSubstr("no default gripper (2 loaded)")));
+                                          HasSubstr("no default gripper (3 loaded)")));
   EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 

@@ -77,17 +77,24 @@ TEST(GraspLinesTest, RejectsWrongArrayLengthAndNonObjects) {
   EXPECT_THAT(array.status().message(), HasSubstr("expected a JSON object per line"));
 }
 
-TEST(GraspLinesTest, ReadsThePregraspWidthAndRejectsOneBelowTheWidth) {
+TEST(GraspLinesTest, ReadsThePregraspWidthAndRejectsANonPositiveOne) {
   const auto good = ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
                                     R"("width": 0.02, "pregrasp_width": 0.03})",
                                     "g");
   const auto bad = ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
-                                   R"("width": 0.02, "pregrasp_width": 0.01})",
+                                   R"("width": 0.02, "pregrasp_width": 0})",
                                    "g");
+  // Below the width is fine: an internal grip approaches with its fingers closed.
+  const auto closed =
+      ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
+                      R"("width": 0.02, "pregrasp_width": 0.015})",
+                      "g");
 
   ASSERT_TRUE(good.ok()) << good.status();
   EXPECT_EQ(good->front().pregrasp_width, 0.03);
-  EXPECT_THAT(bad.status().message(), HasSubstr("field 'pregrasp_width' (0.01 m) must be >="));
+  ASSERT_TRUE(closed.ok()) << closed.status();
+  EXPECT_EQ(closed->front().pregrasp_width, 0.015);
+  EXPECT_THAT(bad.status().message(), HasSubstr("field 'pregrasp_width' (0 m) must be > 0"));
 }
 
 TEST(GraspLinesTest, MissingFileIsNotFound) {

@@ -1,5 +1,6 @@
 #include "core/gripper/gripper_yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -134,6 +135,54 @@ TEST(GripperYamlTest, FlatPadGripperLoadsFromItsFolderWithItsPlannerDefaults) {
   EXPECT_THAT(defaults[0].where, HasSubstr("grippers/flat_pad/gripper.yaml:"));
   EXPECT_EQ(defaults[3].name, "seat_fingers");
   EXPECT_DOUBLE_EQ(defaults[3].value, 1.0);
+}
+
+TEST(GripperYamlTest, BoreGripperIsAnInternalGripThatApproachesClosed) {
+  const auto bore = LoadGripper(SourcePath("grippers/bore"));
+  const GripperModel& external = DefaultGripper();
+
+  ASSERT_THAT(bore, IsOk());
+  EXPECT_EQ(bore->grip(), GripKind::kInternal);
+  EXPECT_EQ(bore->release_sign(), -1.0);
+  EXPECT_EQ(external.grip(), GripKind::kExternal);
+  EXPECT_EQ(external.release_sign(), 1.0);
+  // The blades' contact faces point out of the grasp, toward a bore wall.
+  for (int f = 0; f < 2; ++f) {
+    const ContactSamples& samples = bore->contact_samples(0);
+    double outward = 0.0;
+    int n = 0;
+    for (int i = 0; i < samples.size(); ++i) {
+      if (samples.side(i) != bore->spec().fingers[f].side) continue;
+      outward += bore->spec().fingers[f].side * samples.n_G(1, i);
+      ++n;
+    }
+    ASSERT_GT(n, 0);
+    EXPECT_GT(outward / n, 0.5) << "finger " << f;
+  }
+  // Released for the approach: closed for the bore gripper, opened for the default one, by
+  // 2 x clearance, never past the stroke.
+  EXPECT_NEAR(bore->ApproachWidth(0.016, 0.002), 0.012, 1e-12);
+  EXPECT_NEAR(bore->ApproachWidth(0.010, 0.002), 0.008, 1e-12);  // d_min = 8 mm.
+  EXPECT_NEAR(external.ApproachWidth(0.020, 0.002), 0.024, 1e-12);
+  EXPECT_NEAR(external.ApproachWidth(0.029, 0.002), 0.030, 1e-12);  // d_max = 30 mm.
+  EXPECT_NEAR(external.ApproachWidth(0.020, 0.0), 0.020, 1e-12);
+  const auto& defaults = bore->spec().planner_defaults;
+  EXPECT_TRUE(
+      std::any_of(defaults.begin(), defaults.end(), [](const GripperSpec::PlannerDefault& d) {
+        return d.name == "free_rotation_spin_step" && d.value > 0.0;
+      }));
+}
+
+TEST(GripperYamlTest, SaveThenLoadKeepsAnInternalGrip) {
+  const ScopedTempDir dir;
+  const auto bore = LoadGripper(SourcePath("grippers/bore"));
+  ASSERT_THAT(bore, IsOk());
+
+  ASSERT_THAT(SaveGripper(bore->spec(), dir.File("copy")), IsOk());
+  const auto copy = LoadGripper(dir.File("copy"));
+
+  ASSERT_THAT(copy, IsOk());
+  EXPECT_EQ(copy->grip(), GripKind::kInternal);
 }
 
 TEST(GripperYamlTest, PlannerDefaultsKeepFileOrderAndRefuseNonNumbers) {

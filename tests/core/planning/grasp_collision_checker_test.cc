@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/gripper/gripper_yaml.h"
 #include "tests/testing/synthetic.h"
 
 namespace fitgrasp {
@@ -98,6 +99,57 @@ TEST(GraspCollisionCheckerTest, WiderJawMovesTheFingersOut) {
 
   EXPECT_TRUE(CheckPointsInG({p}, 0.010).collision_free);
   EXPECT_FALSE(CheckPointsInG({p}, 0.030).collision_free);
+}
+
+// grippers/bore: two blades whose convex outer arcs (apex at |y| = width / 2, z in [-4, 4] mm)
+// open against a bore wall.
+const GripperCollisionVolume& BoreVolume() {
+  static const GripperModel* bore =
+      new GripperModel(*LoadGripper(testing::SourcePath("grippers/bore")));
+  static const GripperCollisionVolume* volume =
+      new GripperCollisionVolume(*GripperCollisionVolume::Create(*bore));
+  return *volume;
+}
+
+CollisionVerdict CheckBorePointsInG(const std::vector<Eigen::Vector3d>& points_G, double width,
+                                    double contact_allowance) {
+  Eigen::Matrix3Xd points_C(3, static_cast<Eigen::Index>(points_G.size()));
+  for (size_t i = 0; i < points_G.size(); ++i)
+    points_C.col(static_cast<Eigen::Index>(i)) = kX_CG * points_G[i];
+  return SceneCollisionChecker(points_C).Check(
+      BoreVolume(), kX_CG, width, {.min_points = 1, .contact_allowance = contact_allowance});
+}
+
+TEST(GraspCollisionCheckerTest, BoreBladesApproachClosedAndOpenOntoTheWall) {
+  // A 16 mm bore's wall about z_G, 4 mm above to 3 mm below the grasp point.
+  std::vector<Eigen::Vector3d> wall;
+  for (int i = 0; i < 72; ++i) {
+    const double a = i * M_PI / 36.0;
+    for (double z = -0.004; z <= 0.003; z += 0.001)
+      wall.emplace_back(0.008 * std::cos(a), 0.008 * std::sin(a), z);
+  }
+  // In the middle of the bore, where the closed blades (8 mm) come down: 3 mm off the axis the
+  // -y blade is in the way of the approach.
+  std::vector<Eigen::Vector3d> off_axis = wall;
+  off_axis.emplace_back(0.0, -0.003, 0.0);
+
+  EXPECT_TRUE(CheckBorePointsInG(wall, 0.016, 0.001).collision_free);
+  const CollisionVerdict blocked = CheckBorePointsInG(off_axis, 0.016, 0.001);
+  EXPECT_FALSE(blocked.collision_free);
+  EXPECT_EQ(blocked.phase, "approach");
+  EXPECT_EQ(blocked.part, "finger:left");
+}
+
+TEST(GraspCollisionCheckerTest, AWallPointTheFittedBladeTouchesDoesNotBlockItsOpening) {
+  // 1.5 mm inside the +y blade's apex at width 16 mm: inside the blade on its way out (13.3 mm)
+  // as well. Within a 2 mm allowance (a noisy fit's) it is the surface the blade opens onto.
+  const std::vector<Eigen::Vector3d> noisy_wall = {{0.0, 0.0065, 0.0}};
+
+  EXPECT_TRUE(CheckBorePointsInG(noisy_wall, 0.016, 0.002).collision_free);
+  const CollisionVerdict tight = CheckBorePointsInG(noisy_wall, 0.016, 0.001);
+  EXPECT_FALSE(tight.collision_free);
+  EXPECT_EQ(tight.phase, "grasp");
+  EXPECT_EQ(tight.part, "finger:right");
 }
 
 }  // namespace

@@ -1,10 +1,15 @@
 #include "core/planning/grasp_planner.h"
 
 #include <atomic>
+#include <cmath>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "core/gripper/gripper_yaml.h"
+#include "core/planning/planner_overrides.h"
+#include "tests/testing/status_matchers.h"
 #include "tests/testing/synthetic.h"
 
 namespace fitgrasp {
@@ -91,6 +96,77 @@ TEST(GraspPlannerTest, AShaftInAGrooveAlsoGivesTiltedMembersOfItsFreeRotation) {
   EXPECT_EQ(tilted, with->tilted_grasps);
   EXPECT_EQ(without->tilted_grasps, 0);
   for (const GraspCandidate& g : without->grasps) EXPECT_EQ(g.family_tilt, 0.0);
+}
+
+// A ring (bore 16 mm, outer 26 mm, 10 mm tall) lying on the table on the optical axis, seen
+// from the camera at the origin: its top face, its bore wall and the table (also inside the
+// bore); its outer wall faces away.
+PointCloud RingOnTable() {
+  const double table_z = 0.5, top_z = 0.49, bore = 0.008, outer = 0.013, step = 0.001;
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -0.06; x <= 0.06; x += step) {
+    for (double y = -0.06; y <= 0.06; y += step) {
+      const double r = std::hypot(x, y);
+      if (r < bore || r > outer) {
+        p.emplace_back(x, y, table_z);
+      } else {
+        p.emplace_back(x, y, top_z);
+      }
+      n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  for (int i = 0; i < 100; ++i) {
+    const double a = 2.0 * M_PI * i / 100.0;
+    for (double z = top_z + step; z < table_z; z += step) {
+      p.emplace_back(bore * std::cos(a), bore * std::sin(a), z);
+      n.emplace_back(-std::cos(a), -std::sin(a), 0.0);
+    }
+  }
+  PointCloud cloud = testing::CloudFrom(p, n);
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
+TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
+  const GripperModel bore = *LoadGripper(testing::SourcePath("grippers/bore"));
+  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(bore);
+  PlanRequest request;
+  request.cloud = RingOnTable();
+  request.seed = 3;
+  request.options.max_grasps = 10;
+  request.options.max_isf_runs = 60;
+  request.options.time_budget_s = 30.0;
+  ASSERT_THAT(ApplyGripperPlannerDefaults(bore.spec(), &request.options), testing::IsOk());
+  ASSERT_GT(request.options.free_rotation_spin_step, 0.0);
+  const GraspPlanner planner;
+
+  const auto with = planner.Plan(bore, volume, request);
+  request.options.free_rotation_spin_step = 0.0;
+  const auto without = planner.Plan(bore, volume, request);
+
+  ASSERT_TRUE(with.ok()) << with.status();
+  ASSERT_TRUE(without.ok()) << without.status();
+  int spun = 0;
+  std::vector<Eigen::Vector3d> closing;
+  for (const GraspCandidate& g : with->grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.width, 0.016, 0.001);                       // The blades open onto the bore wall.
+    EXPECT_LT(g.X_CG.translation().head<2>().norm(), 0.001);  // On the ring's axis.
+    EXPECT_GT(g.approach_C.z(), std::cos(0.09));              // Down the axis.
+    closing.push_back(g.X_CG.linear().col(1));
+    if (g.family_tilt != 0.0) ++spun;
+  }
+  EXPECT_GE(spun, 3) << with->grasps.size() << " grasps";
+  EXPECT_EQ(spun, with->tilted_grasps);
+  EXPECT_GT(with->grasps.size(), without->grasps.size());
+  EXPECT_EQ(without->tilted_grasps, 0);
+  // Spun, not repeated: every pair of closing directions differs by more than dedup_angle.
+  for (size_t i = 0; i < closing.size(); ++i) {
+    for (size_t j = i + 1; j < closing.size(); ++j) {
+      EXPECT_LT(std::abs(closing[i].dot(closing[j])), std::cos(request.options.dedup_angle))
+          << "grasps " << i << " and " << j;
+    }
+  }
 }
 
 TEST(GraspPlannerTest, WithoutABinGraspsApproachIntoTheTablePlane) {

@@ -63,11 +63,24 @@ TEST(ObjectLibraryTest, EveryPartNamesAShippedGripperWhoseStrokeHoldsItsFeature)
   for (const LibraryObjectInfo& info : ListLibraryObjects()) {
     const absl::StatusOr<GripperModel> gripper = LoadGripperByNameOrPath(info.gripper);
     ASSERT_TRUE(gripper.ok()) << info.id << ": " << gripper.status();
+    used.insert(info.gripper);
+    if (gripper->grip() == GripKind::kInternal) {
+      // Held from inside: the stroke must hold the bore about the part's z axis, the gap
+      // between the inner two crossings of a line along x just off the axis (off the mesh's
+      // edges, which would count twice).
+      const absl::StatusOr<LibraryObject> part = MakeLibraryObject(info.id);
+      ASSERT_TRUE(part.ok()) << part.status();
+      const std::vector<double> t = testing::LineCrossings(
+          part->mesh, Eigen::Vector3d(0.0, 1e-5, 3e-4), Eigen::Vector3d::UnitX());
+      ASSERT_EQ(t.size(), 4u) << info.id << ": not a ring about z";
+      EXPECT_GE(t[2] - t[1], gripper->min_width()) << info.id;
+      EXPECT_LE(t[2] - t[1], gripper->max_width()) << info.id;
+      continue;
+    }
     EXPECT_GE(info.grasp.width, gripper->min_width()) << info.id;
     EXPECT_LE(info.grasp.width, gripper->max_width()) << info.id;
-    used.insert(info.gripper);
   }
-  EXPECT_EQ(used, (std::set<std::string>{"default", "flat_pad"}));
+  EXPECT_EQ(used, (std::set<std::string>{"bore", "default", "flat_pad"}));
 }
 
 TEST(ObjectLibraryTest, MeshesAreDeterministic) {

@@ -1,0 +1,46 @@
+# fitgrasp bore gripper: the same LEHF20-class parallel jaw as grippers/default, with two thin
+# blades that go into a bore closed and open against its wall (an internal grip), for rings,
+# nuts, washers and bushings lying flat. Format: docs/gripper-format.md.
+# Meshes: `make_default_gripper --design bore grippers/bore` (tools/make_default_gripper.cc).
+#
+# Each blade's outer face is a convex arc of radius 6 mm about the z axis, 7 mm wide (x) and
+# 8 mm tall (z) from the fingertip up; above it the blade is set back 1.5 mm. Width = distance
+# between the two arc apexes, so a bore of diameter D is held at width D.
+format_version: 1
+name: bore
+description: "Parallel jaw, internal grip, 8-20 mm bores, 6 mm-radius convex blades"
+units: m
+grip: internal              # the blades open to grip
+width:
+  min: 0.008
+  max: 0.020
+  initial: 0.009            # ISF starts with the blades nearly closed and opens them
+  reference: 0.012
+fingers:
+  - name: left
+    side: negative
+    body: finger_negative_body.stl
+    contact: finger_negative_contact.stl
+  - name: right
+    side: positive
+    body: finger_positive_body.stl
+    contact: finger_positive_contact.stl
+palm:
+  - name: body
+    box: {size: [0.050, 0.070, 0.030], xyz: [0, 0, -0.060]}
+wrist:
+  - name: adapter
+    cylinder: {radius: 0.025, length: 0.040, xyz: [0, 0, -0.095]}
+flange: {xyz: [0, 0, -0.115], rpy: [0, 0, 0]}
+sampling:
+  contact_spacing: 0.0015
+collision:
+  contact_allowance: 0.001
+planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
+  side_completion: 1        # the bore's hidden wall below its rim is the grasp face
+  seed_centre_steps: 3      # start the closed blades in the middle of a ring
+  floor_clearance_sigmas: 3 # the blades reach down into flat parts: stay above the floor noise
+  free_rotation_spin_step: 0.3142  # a bore lets the blades turn about the approach: 18° members
+  seed_cone_half_angle: 0         # start upright: the blades' tilt in a bore is barely constrained
+  reach_cone_half_angle: 0.087    # and keep them within 5° of the bin's down axis (ground truth
+                                  # failed blades tilted 15° across a 10 mm ring)
