@@ -424,6 +424,11 @@ std::vector<Entry> BuildCatalogue() {
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
   const std::set<std::string> bore_ids = {"hex_nut_m16", "hex_nut_m12", "bearing_ring_26x18x10",
                                           "round_spacer_d20_l25"};
+  // Profiles and the angle bracket stand on an edge or a leg: their 4-5 mm walls are held across
+  // their thickness by the thin-pad stroke (2-22 mm). (The Z-bracket gave 3 passing grasps with
+  // flat pads and none with thin ones.)
+  const std::set<std::string> thin_ids = {"l_profile_40x30x5_w24", "u_channel_40x25x4_w22",
+                                          "t_profile_30x30x5_w20", "angle_bracket_40x40x5_w20"};
   for (Entry& entry : entries) {
     entry.info.grasp.p_OF *= kMm;
     entry.info.grasp.width *= kMm;
@@ -431,6 +436,8 @@ std::vector<Entry> BuildCatalogue() {
       entry.info.gripper = "default";
     } else if (bore_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "bore";
+    } else if (thin_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "thin_pad";
     } else {
       entry.info.gripper = "flat_pad";
     }

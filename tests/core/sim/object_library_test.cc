@@ -1,5 +1,6 @@
 #include "core/sim/object_library.h"
 
+#include <limits>
 #include <set>
 #include <string>
 
@@ -58,6 +59,10 @@ TEST(ObjectLibraryTest, EveryPartFitsTheDefaultGripperOnItsStatedFeature) {
   }
 }
 
+const Eigen::Vector3d kX = Eigen::Vector3d::UnitX();
+const Eigen::Vector3d kY = Eigen::Vector3d::UnitY();
+const Eigen::Vector3d kZ = Eigen::Vector3d::UnitZ();
+
 TEST(ObjectLibraryTest, EveryPartNamesAShippedGripperWhoseStrokeHoldsItsFeature) {
   std::set<std::string> used;
   for (const LibraryObjectInfo& info : ListLibraryObjects()) {
@@ -77,10 +82,28 @@ TEST(ObjectLibraryTest, EveryPartNamesAShippedGripperWhoseStrokeHoldsItsFeature)
       EXPECT_LE(t[2] - t[1], gripper->max_width()) << info.id;
       continue;
     }
+    if (info.gripper == "thin_pad") {
+      // Held across a wall: the thinnest chord of the material through the feature point.
+      const absl::StatusOr<LibraryObject> part = MakeLibraryObject(info.id);
+      ASSERT_TRUE(part.ok()) << part.status();
+      double thinnest = std::numeric_limits<double>::infinity();
+      for (const Eigen::Vector3d& axis : {kX, kY, kZ}) {
+        double below = -std::numeric_limits<double>::infinity();
+        double above = std::numeric_limits<double>::infinity();
+        for (const double t : testing::LineCrossings(part->mesh, info.grasp.p_OF, axis)) {
+          if (t < 0.0) below = std::max(below, t);
+          if (t > 0.0) above = std::min(above, t);
+        }
+        thinnest = std::min(thinnest, above - below);
+      }
+      EXPECT_GE(thinnest, gripper->min_width()) << info.id;
+      EXPECT_LE(thinnest, gripper->max_width()) << info.id;
+      continue;
+    }
     EXPECT_GE(info.grasp.width, gripper->min_width()) << info.id;
     EXPECT_LE(info.grasp.width, gripper->max_width()) << info.id;
   }
-  EXPECT_EQ(used, (std::set<std::string>{"bore", "default", "flat_pad"}));
+  EXPECT_EQ(used, (std::set<std::string>{"bore", "default", "flat_pad", "thin_pad"}));
 }
 
 TEST(ObjectLibraryTest, MeshesAreDeterministic) {
