@@ -433,7 +433,7 @@ int main(int argc, char** argv) {
   plan_cmd
       ->add_option("--gripper", plan.gripper,
                    "Gripper YAML, a folder holding gripper.yaml, or a shipped gripper's name "
-                   "(default, flat_pad)")
+                   "(default, flat_pad, thin_pad, bore)")
       ->capture_default_str();
   plan_cmd->add_option("--explorer", plan.explorer, "baseline (k-means + guided sampling)")
       ->capture_default_str();
