@@ -187,7 +187,10 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
     absl::StatusOr<std::vector<FreeRotationMember>> aligned =
         TurnAboutFreeRotation(gripper, scene.pyramid(), *fit, *run.free,
                               o.explorer.pose.approach_axis_C, {0.0}, o.isf, o.free_rotation);
-    if (Tilting(o) && !Spins(*run.free, *fit, o)) run.fit = *fit;
+    // With spins on, a free axis along the approach is left to them (its tilts would be spins).
+    if (Tilting(o) && !(o.free_rotation_spin_step > 0.0 && Spins(*run.free, *fit, o))) {
+      run.fit = *fit;
+    }
     if (!aligned.ok()) {
       fit = aligned.status();
     } else if (!aligned->empty()) {
@@ -205,7 +208,7 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
 // duplicate are left out to save the checks (checking them too, with polishing, gave 14 / 14 /
 // 15 parts with >= 10 grasps over plan seeds 1-3 instead of 14 / 12 / 12, but 84.7 % passing
 // instead of 86.7 %, and tripled BM_PlanSingleObject).
-bool WorthTilting(const SeedRun& run, bool new_grasp) {
+bool WorthFamily(const SeedRun& run, bool new_grasp) {
   if (!run.fit && !run.checked) return false;
   if (run.aligned.accepted) return new_grasp;
   return !run.aligned.grasp.collision_free || !run.aligned.grasp.reachable;
@@ -214,7 +217,7 @@ bool WorthTilting(const SeedRun& run, bool new_grasp) {
 // The family members of a seed's fit, each checked:
 // - tilted: ISF's fit turned about its free rotation (not along the approach) by ±step,
 //   ±2·step, ... up to max_tilt from the aligned orientation;
-// - spun: the checked fit turned about its own approach axis through the grasp point by step,
+// - spun: the checked fit turned about the bin's approach axis through the grasp point by step,
 //   2·step, ... over a half turn, kept where Check passes it. No stiffness test: on a ring held
 //   from inside, the estimated normals of a 16 mm bore made the spin look as stiff as a tilt
 //   (ratio 0.41 against 0.15).
@@ -472,7 +475,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
         regrets[i] = r;
         new_grasp = true;
       }
-      if (WorthTilting(runs[i], new_grasp)) tilt.push_back(static_cast<int>(i));
+      if (WorthFamily(runs[i], new_grasp)) tilt.push_back(static_cast<int>(i));
     }
     std::vector<std::vector<SeedEvaluation>> tilted(seeds.size());
     if (static_cast<int>(accepted.size()) < o.max_grasps && !tilt.empty() &&

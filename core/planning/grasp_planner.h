@@ -76,14 +76,16 @@ struct PlannerOptions {
   /// when the upright one is blocked or out of its reach. The step should exceed dedup_angle.
   double free_rotation_tilt_step = 0.3490658503988659;  ///< 20°.
   double free_rotation_max_tilt = 0.6981317007977318;   ///< 40°.
-  /// When the free axis is within free_rotation_spin_axis_angle of the fit's own approach (a
-  /// ring held from inside, a round part held upright), turning about it spins the grasp about
-  /// its approach instead of tilting it: the members are then spun by step, 2·step, ... over a
-  /// half turn (a full one with asymmetric fingers), rad; 0 = none. The step should exceed
-  /// dedup_angle (18° gives 10 grasps per fit). Off by default: on the 40 single-object scenes
-  /// with their shipped external grippers, 18° spins left 14 parts with >= 10 grasps and passed
-  /// 185 / 207 (off: 186 / 207) at up to twice the planning time; grippers/bore turns it on.
+  /// Spun family members: every checked fit is also turned about the bin's approach axis
+  /// through its grasp point by step, 2·step, ... over a half turn (a full one with asymmetric
+  /// fingers), rad; 0 = none. Blades in a ring's bore hold at any angle about it. The step
+  /// should exceed dedup_angle (18° gives 10 grasps per fit). Off by default: on the 40
+  /// single-object scenes with their shipped external grippers, 18° spins left 14 parts with
+  /// >= 10 grasps and passed 185 / 207 (off: 186 / 207) at up to twice the planning time;
+  /// grippers/bore turns it on.
   double free_rotation_spin_step = 0.0;
+  /// With spins on, a fit whose free axis lies within this of its own approach gets no tilted
+  /// members (turning about that axis would only spin it).
   double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.
   /// The contact allowance of the collision test grows to this many times the fit's
   /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a
