@@ -215,6 +215,7 @@ nlohmann::json GraspJson(const GraspCandidate& g) {
           {"score", g.score},
           {"seed_index", g.seed_index},
           {"family_tilt", g.family_tilt},
+          {"family_slide", g.family_slide},
           {"found_after_ms", g.found_after_s * 1e3}};
 }
 
@@ -365,17 +366,20 @@ int RunPlan(const PlanArgs& args) {
     std::printf("%s\n", summary.dump().c_str());
     return 0;
   }
-  std::printf("%-4s %-28s %-30s %8s %9s %8s %7s %8s\n", "rank", "position_m", "quaternion_wxyz",
-              "width_mm", "fit_rms_mm", "coverage", "score", "tilt_deg");
+  std::printf("%-4s %-28s %-30s %8s %9s %8s %7s %8s %8s\n", "rank", "position_m", "quaternion_wxyz",
+              "width_mm", "fit_rms_mm", "coverage", "score", "tilt_deg", "slide_mm");
   for (const GraspCandidate& g : result->grasps) {
     const Eigen::Quaterniond q(g.X_CG.linear());
     const Eigen::Vector3d p = g.X_CG.translation();
-    std::printf("%-4d %8.4f %8.4f %8.4f   %6.3f %6.3f %6.3f %6.3f %8.2f %9.3f %8.2f %7.3f %8.0f\n",
-                g.rank, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), g.width * 1e3,
-                g.point_to_plane_rms * 1e3, g.coverage, g.score, g.family_tilt * 180.0 / M_PI);
+    std::printf(
+        "%-4d %8.4f %8.4f %8.4f   %6.3f %6.3f %6.3f %6.3f %8.2f %9.3f %8.2f %7.3f %8.0f %8.0f\n",
+        g.rank, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), g.width * 1e3,
+        g.point_to_plane_rms * 1e3, g.coverage, g.score, g.family_tilt * 180.0 / M_PI,
+        g.family_slide * 1e3);
   }
   std::printf(
-      "%zu grasps (%d tilted family members; %s explorer, %d ISF runs, %d duplicates, "
+      "%zu grasps (%d family members: tilted, spun or slid; %s explorer, %d ISF runs, %d "
+      "duplicates, "
       "stop: %s)\n",
       result->grasps.size(), result->tilted_grasps, result->explorer.c_str(), result->isf_runs,
       result->duplicates, result->stop_reason.c_str());

@@ -78,12 +78,7 @@ std::optional<FreeRotation> FreeRotationOfFit(const GripperModel& gripper,
                                               const IsfOptions& isf,
                                               const FreeRotationOptions& options) {
   if (!fit.ok()) return std::nullopt;
-  const Eigen::Matrix3Xd p =
-      (fit.X_CG.linear() * gripper.ContactPointsAtWidth(0, fit.width)).colwise() +
-      fit.X_CG.translation();
-  const Correspondences pairs =
-      MatchCorrespondences(p, fit.X_CG.linear() * gripper.contact_samples(0).n_G,
-                           gripper.contact_samples(0).side, scene.level(0), isf.correspondence);
+  const Correspondences pairs = Level0Pairs(gripper, scene, fit.X_CG, fit.width, isf);
   if (pairs.status != MatchStatus::kOk) return std::nullopt;
   return FindFreeRotation(pairs, options.max_ratio);
 }

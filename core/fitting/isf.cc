@@ -64,12 +64,18 @@ void ScoreFit(const GripperModel& gripper, const Correspondences& pairs,
 
 }  // namespace
 
-IsfResult EvaluateFit(const GripperModel& gripper, const ScenePyramid& scene,
-                      const Eigen::Isometry3d& X_CG, double width, const IsfOptions& options) {
+Correspondences Level0Pairs(const GripperModel& gripper, const ScenePyramid& scene,
+                            const Eigen::Isometry3d& X_CG, double width,
+                            const IsfOptions& options) {
   Eigen::Matrix3Xd p_C, n_C;
   PoseSamples(gripper, 0, X_CG, width, &p_C, &n_C);
-  const Correspondences pairs = MatchCorrespondences(p_C, n_C, gripper.contact_samples(0).side,
-                                                     scene.level(0), options.correspondence);
+  return MatchCorrespondences(p_C, n_C, gripper.contact_samples(0).side, scene.level(0),
+                              options.correspondence);
+}
+
+IsfResult EvaluateFit(const GripperModel& gripper, const ScenePyramid& scene,
+                      const Eigen::Isometry3d& X_CG, double width, const IsfOptions& options) {
+  const Correspondences pairs = Level0Pairs(gripper, scene, X_CG, width, options);
   IsfResult result;
   ScoreFit(gripper, pairs, X_CG, width, options, &result);
   return result;

@@ -73,6 +73,12 @@ absl::StatusOr<IsfResult> RunIsf(const GripperModel& gripper, const ScenePyramid
                                  const Eigen::Isometry3d& X_CG_start, double start_width,
                                  const IsfOptions& options = {});
 
+/// Level-0 correspondences of the gripper's contact samples at X_CG and `width` as they stand
+/// (matching and filtering only, options.correspondence).
+Correspondences Level0Pairs(const GripperModel& gripper, const ScenePyramid& scene,
+                            const Eigen::Isometry3d& X_CG, double width,
+                            const IsfOptions& options = {});
+
 /// Scores the gripper at X_CG and `width` as they stand (no optimisation): level-0 matching and
 /// the error, coverage and contact fields of an IsfResult (iteration fields stay 0). The outcome
 /// is kConverged when the pose has usable pairs, else the matching failure.

@@ -32,6 +32,9 @@ struct GraspCandidate {
   /// from the checked fit, rad (0: the fit itself). See PlannerOptions::free_rotation_tilt_step
   /// and free_rotation_spin_step.
   double family_tilt = 0.0;
+  /// Slide along the fit's free translation (PlannerOptions::free_translation_slide_step), m
+  /// (0: not slid).
+  double family_slide = 0.0;
 };
 
 }  // namespace fitgrasp

@@ -163,7 +163,7 @@ struct SeedRun {
   SeedEvaluation aligned;
   std::optional<IsfResult> fit;      ///< ISF's fit, when it has a free rotation.
   std::optional<FreeRotation> free;  ///< Its free rotation.
-  std::optional<IsfResult> checked;  ///< The fit Check saw, when spins are on.
+  std::optional<IsfResult> checked;  ///< The fit Check saw, when spins or slides are on.
 };
 
 bool Tilting(const PlannerOptions& o) {
@@ -197,7 +197,10 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
       fit = std::move(aligned->front().fit);
     }
   }
-  if (o.free_rotation_spin_step > 0.0 && fit.ok() && fit->ok()) run.checked = *fit;
+  if ((o.free_rotation_spin_step > 0.0 || o.free_translation_slide_step > 0.0) && fit.ok() &&
+      fit->ok()) {
+    run.checked = *fit;
+  }
   run.aligned = Check(gripper, collision, scene, o, seed, std::move(fit));
   return run;
 }
@@ -246,7 +249,7 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
     }
     check(*run.fit, *run.free, tilts, o.free_rotation);
   }
-  if (run.checked) {
+  if (run.checked && o.free_rotation_spin_step > 0.0) {
     std::vector<double> spins;
     const double turn = o.symmetric_fingers ? std::numbers::pi : 2.0 * std::numbers::pi;
     for (double t = o.free_rotation_spin_step; t < turn - 0.5 * o.free_rotation_spin_step;
@@ -261,6 +264,33 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
     FreeRotationOptions any_error = o.free_rotation;
     any_error.max_error_growth = std::numeric_limits<double>::infinity();
     check(*run.checked, approach, spins, any_error);
+  }
+  // Slides only for a fit that was itself a new grasp: slid copies of a fit that collided gave
+  // 15 passing of 33 on the default gripper's parts (plan seeds 1-3), of accepted fits 142 of 154.
+  if (run.checked && o.free_translation_slide_step > 0.0 && run.aligned.accepted) {
+    const IsfResult& fit = *run.checked;
+    std::vector<Eigen::Vector3d> offsets;
+    for (const Eigen::Vector3d& d :
+         FreeTranslationsOfFit(gripper, scene.pyramid(), fit, o.isf, o.free_translation)) {
+      if (std::abs(d.dot(fit.X_CG.linear().col(2))) >=
+          std::cos(o.free_translation_approach_angle)) {
+        continue;
+      }
+      for (double s = o.free_translation_slide_step; s <= o.free_translation_max_slide + 1e-9;
+           s += o.free_translation_slide_step) {
+        offsets.push_back(s * d);
+        offsets.push_back(-s * d);
+      }
+    }
+    for (SlidFit& member : SlideFit(gripper, scene.pyramid(), fit, offsets, o.isf)) {
+      if (member.fit.coverage < o.free_translation_min_coverage * fit.coverage ||
+          member.fit.point_to_plane_rms >
+              o.free_translation_max_rms_growth * fit.point_to_plane_rms) {
+        continue;
+      }
+      members.push_back(Check(gripper, collision, scene, o, seed, std::move(member.fit)));
+      members.back().grasp.family_slide = member.offset.norm();
+    }
   }
   return members;
 }
@@ -308,6 +338,18 @@ absl::Status Validate(const PlannerOptions& o) {
     return absl::InvalidArgumentError(
         absl::StrCat("free_rotation_tilt_step and free_rotation_max_tilt must be >= 0, got ",
                      o.free_rotation_tilt_step, " and ", o.free_rotation_max_tilt));
+  }
+  if (!(o.free_translation_slide_step >= 0.0) || !(o.free_translation_max_slide >= 0.0) ||
+      !(o.free_translation_min_coverage >= 0.0 && o.free_translation_min_coverage <= 1.0) ||
+      !(o.free_translation_max_rms_growth >= 1.0) ||
+      !(o.free_translation.max_ratio >= 0.0 && o.free_translation.max_ratio <= 1.0)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("free_translation_slide_step and free_translation_max_slide must be >= 0, "
+                     "free_translation_min_coverage and free_translation.max_ratio in [0, 1], "
+                     "free_translation_max_rms_growth >= 1, got ",
+                     o.free_translation_slide_step, ", ", o.free_translation_max_slide, ", ",
+                     o.free_translation_min_coverage, ", ", o.free_translation.max_ratio, " and ",
+                     o.free_translation_max_rms_growth));
   }
   if (!(o.free_rotation_spin_step >= 0.0) || !(o.free_rotation_spin_axis_angle >= 0.0) ||
       !(o.free_rotation_spin_axis_angle <= 0.5 * std::numbers::pi)) {

@@ -13,6 +13,7 @@
 
 #include "core/common/thread_pool.h"
 #include "core/fitting/free_rotation.h"
+#include "core/fitting/free_translation.h"
 #include "core/fitting/isf.h"
 #include "core/gripper/gripper_model.h"
 #include "core/planning/baseline_explorer.h"
@@ -87,6 +88,22 @@ struct PlannerOptions {
   /// With spins on, a fit whose free axis lies within this of its own approach gets no tilted
   /// members (turning about that axis would only spin it).
   double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.
+  /// Slid family members: a fit that leaves a translation free (a shaft slides along a groove,
+  /// flat pads over two parallel walls) is also moved along each free direction by ±step,
+  /// ±2·step, ... up to max_slide (m; step 0 = none) and each copy that still holds is checked
+  /// as a grasp of its own. The step should exceed dedup_distance.
+  double free_translation_slide_step = 0.006;
+  double free_translation_max_slide = 0.018;
+  /// A slid member is kept only if its coverage is at least this fraction of the fit's: slid
+  /// off a part's end the fingers keep a strip of contact that scores well and holds poorly.
+  double free_translation_min_coverage = 0.7;
+  /// ... and only if its point-to-plane RMS is at most this factor of the fit's: a groove slid
+  /// from a bolt's shank onto its thicker neck or a shaft's step sinks into it.
+  double free_translation_max_rms_growth = 1.2;
+  /// Free directions within this angle of the fit's approach are not slid along (rad): deeper
+  /// or shallower blades in a bore stand on the seeds that would find the bore's other grasps.
+  double free_translation_approach_angle = 0.5235987755982988;  ///< 30°.
+  FreeTranslationOptions free_translation = {};
   /// The contact allowance of the collision test grows to this many times the fit's
   /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a
   /// 20 mm shaft on a stereo cloud (σ ≈ 0.6 mm) lost 85 of 200 fits to its own noisy points.
@@ -136,7 +153,7 @@ struct PlanResult {
       rejections;  ///< Reason -> count (isf:*, width_limit, collision:*, ...).
   int duplicates = 0;
   int skipped_seeds = 0;  ///< Seeds not run: they started on an accepted grasp.
-  /// Accepted grasps that are tilted or spun members of a family (counted in `grasps`).
+  /// Accepted grasps that are tilted, spun or slid members of a family (counted in `grasps`).
   int tilted_grasps = 0;
   int input_points = 0;
   int scene_points = 0;

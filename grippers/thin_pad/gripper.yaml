@@ -40,4 +40,5 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   floor_clearance_sigmas: 3 # the pads reach down beside flat parts: stay above the floor noise
   seat_fingers: 1           # a plane pad on a round part sinks in when fitted: seat it on contact
   free_rotation_max_ratio: 0.6  # a pad turns in its own plane almost freely on a wall strip
+  free_translation_slide_step: 0 # slid pads: no part gained 10 grasps, fewer passed (docs/planner.md)
   max_point_to_plane_rms: 0.0004  # 4-5 mm walls: passing fits 0.19-0.35 mm, failing 0.49-0.63

@@ -362,6 +362,7 @@ void ToProto(const GraspCandidate& g, int index, v1::GraspCandidate* out) {
   out->set_region(g.region);
   out->set_found_after_s(g.found_after_s);
   out->set_family_tilt(g.family_tilt);
+  out->set_family_slide(g.family_slide);
 }
 
 GraspCandidate FromProto(const v1::GraspCandidate& in) {
@@ -386,6 +387,7 @@ GraspCandidate FromProto(const v1::GraspCandidate& in) {
   g.region = in.region();
   g.found_after_s = in.found_after_s();
   g.family_tilt = in.family_tilt();
+  g.family_slide = in.family_slide();
   return g;
 }
 
@@ -465,8 +467,11 @@ std::vector<int> RankingByFoundOrder(const std::vector<GraspCandidate>& found_or
   for (const GraspCandidate& g : ranked) {
     int index = -1;
     for (size_t i = 0; i < found_order.size(); ++i) {
+      // The same grasp, copied: family members of one seed differ in pose (tilted, spun, slid).
       if (found_order[i].seed_index == g.seed_index &&
-          found_order[i].family_tilt == g.family_tilt) {
+          found_order[i].family_tilt == g.family_tilt &&
+          found_order[i].family_slide == g.family_slide &&
+          found_order[i].X_CG.matrix() == g.X_CG.matrix()) {
         index = static_cast<int>(i);
         break;
       }

@@ -86,8 +86,8 @@ absl::StatusOr<PlanReply> FromProto(const v1::PlanSummary& summary,
 PlanReply FromProto(const v1::PlanResponse& response);
 
 /// The found-order indices of `ranked` (best first) within `found_order`, matching grasps by
-/// seed_index and family_tilt (one seed gives one grasp per member of its fit's free-rotation
-/// family); -1 for a grasp not in found_order.
+/// seed_index and pose (one seed gives one grasp per member of its fit's family: tilted, spun
+/// or slid); -1 for a grasp not in found_order.
 std::vector<int> RankingByFoundOrder(const std::vector<GraspCandidate>& found_order,
                                      const std::vector<GraspCandidate>& ranked);
 

@@ -178,6 +178,7 @@ TEST(ProtoConvertTest, GraspRoundTripIsExact) {
   g.seed_index = 17;
   g.found_after_s = 0.123;
   g.family_tilt = 0.35;
+  g.family_slide = 0.012;
   v1::GraspCandidate message;
 
   ToProto(g, 5, &message);
@@ -191,14 +192,18 @@ TEST(ProtoConvertTest, GraspRoundTripIsExact) {
   EXPECT_EQ(back.seed_index, 17);
   EXPECT_EQ(back.found_after_s, 0.123);
   EXPECT_EQ(back.family_tilt, 0.35);
+  EXPECT_EQ(back.family_slide, 0.012);
 }
 
 TEST(ProtoConvertTest, SummaryRanksTheStreamedGrasps) {
-  std::vector<GraspCandidate> found(4);
+  std::vector<GraspCandidate> found(5);
   for (int i = 0; i < 3; ++i) found[static_cast<size_t>(i)].seed_index = 10 + i;
   found[3].seed_index = 10;  // Another member of seed 10's free-rotation family.
   found[3].family_tilt = -0.35;
-  const std::vector<GraspCandidate> ranked = {found[2], found[3], found[0], found[1]};
+  found[4].seed_index = 10;  // A member slid along seed 10's fit: same tilt, moved.
+  found[4].family_slide = 0.006;
+  found[4].X_CG.translation().x() += 0.006;
+  const std::vector<GraspCandidate> ranked = {found[2], found[3], found[0], found[4], found[1]};
   PlanReply reply;
   reply.request_id = "r-1";
   reply.ranking = RankingByFoundOrder(found, ranked);
@@ -210,11 +215,12 @@ TEST(ProtoConvertTest, SummaryRanksTheStreamedGrasps) {
   const auto back = FromProto(summary, found);
 
   ASSERT_THAT(back, IsOk());
-  EXPECT_EQ(reply.ranking, (std::vector<int>{2, 3, 0, 1}));
-  ASSERT_EQ(back->result.grasps.size(), 4u);
+  EXPECT_EQ(reply.ranking, (std::vector<int>{2, 3, 0, 4, 1}));
+  ASSERT_EQ(back->result.grasps.size(), 5u);
   EXPECT_EQ(back->result.grasps[0].seed_index, 12);
   EXPECT_EQ(back->result.grasps[1].family_tilt, -0.35);
   EXPECT_EQ(back->result.grasps[2].rank, 2);
+  EXPECT_EQ(back->result.grasps[3].family_slide, 0.006);
   EXPECT_DOUBLE_EQ(back->result.first_grasp_ms, 12.5);
   EXPECT_EQ(back->request_id, "r-1");
 }

@@ -1,10 +1,10 @@
 #include "core/fitting/free_rotation.h"
 
 #include <algorithm>
-#include <random>
 
 #include <gtest/gtest.h>
 
+#include "tests/core/fitting/random_pairs.h"
 #include "tests/testing/synthetic.h"
 
 namespace fitgrasp {
@@ -14,21 +14,12 @@ using testing::Pose;
 
 constexpr double kAxisTolerance = 0.02;  // |sin| of the angle to the expected axis.
 
-// Level-0 pairs of `gripper` at X_CG and width on `scene`.
-Correspondences PairsAt(const GripperModel& gripper, const ScenePyramid& scene,
-                        const Eigen::Isometry3d& X_CG, double width) {
-  const Eigen::Matrix3Xd p =
-      (X_CG.linear() * gripper.ContactPointsAtWidth(0, width)).colwise() + X_CG.translation();
-  return MatchCorrespondences(p, X_CG.linear() * gripper.contact_samples(0).n_G,
-                              gripper.contact_samples(0).side, scene.level(0));
-}
-
 TEST(FreeRotationTest, GrooveOnACylinderTurnsFreelyAboutTheCylinderAxis) {
   const Eigen::Isometry3d X_CO = Pose({0.01, 0.02, 0.5}, {0.3, 0.2, -0.1});
   const ScenePyramid scene =
       *ScenePyramid::Build(testing::SampleMesh(testing::CylinderAlongX(0.010, 0.08), 0.001, X_CO));
 
-  const auto free = FindFreeRotation(PairsAt(testing::DefaultGripper(), scene, X_CO, 0.020));
+  const auto free = FindFreeRotation(Level0Pairs(testing::DefaultGripper(), scene, X_CO, 0.020));
 
   ASSERT_TRUE(free.has_value());
   const Eigen::Vector3d axis_C = X_CO.linear().col(0);
@@ -41,24 +32,15 @@ TEST(FreeRotationTest, FlatPadsOnASlabTurnFreelyAboutTheSlabNormal) {
   const GripperModel pads = testing::FlatPadGripper(0.010, 0.030, 0.020);
   const ScenePyramid scene = *ScenePyramid::Build(testing::SlabFaces(0.020, 0.06, 0.001));
 
-  const auto free = FindFreeRotation(PairsAt(pads, scene, Eigen::Isometry3d::Identity(), 0.020));
+  const auto free =
+      FindFreeRotation(Level0Pairs(pads, scene, Eigen::Isometry3d::Identity(), 0.020));
 
   ASSERT_TRUE(free.has_value());
   EXPECT_LT(free->axis.cross(Eigen::Vector3d::UnitY()).norm(), kAxisTolerance);
 }
 
 TEST(FreeRotationTest, PairsWithNormalsInAllDirectionsHaveNoFreeRotation) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-0.01, 0.01);
-  Correspondences c;
-  c.p.resize(3, 200);
-  c.n_q.resize(3, 200);
-  for (int i = 0; i < 200; ++i) {
-    c.p.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng));
-    c.n_q.col(i) = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
-  }
-  c.q = c.p;
-  c.n_f = -c.n_q;
+  const Correspondences c = testing::PairsWithRandomNormals();
 
   EXPECT_FALSE(FindFreeRotation(c).has_value());
 }

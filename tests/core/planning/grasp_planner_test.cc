@@ -77,6 +77,7 @@ TEST(GraspPlannerTest, WithABinModelGraspsApproachAlongTheBinsDownAxis) {
 TEST(GraspPlannerTest, AShaftInAGrooveAlsoGivesTiltedMembersOfItsFreeRotation) {
   PlanRequest request = ShaftRequest();
   request.options.max_grasps = 10;
+  request.options.free_translation_slide_step = 0.0;  // Tilts only.
   const GraspPlanner planner;
 
   const auto with = planner.Plan(DefaultGripper(), DefaultVolume(), request);
@@ -96,6 +97,35 @@ TEST(GraspPlannerTest, AShaftInAGrooveAlsoGivesTiltedMembersOfItsFreeRotation) {
   EXPECT_EQ(tilted, with->tilted_grasps);
   EXPECT_EQ(without->tilted_grasps, 0);
   for (const GraspCandidate& g : without->grasps) EXPECT_EQ(g.family_tilt, 0.0);
+}
+
+TEST(GraspPlannerTest, AShaftInAGrooveAlsoGivesMembersSlidAlongIt) {
+  PlanRequest request = ShaftRequest();
+  request.options.max_grasps = 10;
+  request.options.free_rotation_tilt_step = 0.0;  // Slides only.
+  ASSERT_GT(request.options.free_translation_slide_step, request.options.dedup_distance);
+  const GraspPlanner planner;
+
+  const auto with = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+  request.options.free_translation_slide_step = 0.0;
+  const auto without = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(with.ok() && without.ok());
+  int slid = 0;
+  for (const GraspCandidate& g : with->grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.X_CG.translation().z(), 0.49, 0.002);     // On the shaft's axis ...
+    EXPECT_GT(std::abs(g.X_CG.linear().col(0).x()), 0.99);  // ... grooves along it.
+    if (g.family_slide == 0.0) continue;
+    ++slid;
+    EXPECT_GT(g.family_slide, request.options.dedup_distance);
+  }
+  EXPECT_GT(slid, 0);
+  EXPECT_EQ(slid, with->tilted_grasps);  // Family members, counted as such.
+  EXPECT_EQ(with->grasps.size(), 10u);
+  // The slid members stand in for ISF runs that would have found the same places.
+  EXPECT_LT(with->isf_runs, without->isf_runs);
+  for (const GraspCandidate& g : without->grasps) EXPECT_EQ(g.family_slide, 0.0);
 }
 
 // A ring (bore 16 mm, outer 26 mm, 10 mm tall) lying on the table on the optical axis, seen
@@ -210,7 +240,9 @@ TEST(GraspPlannerTest, SameSeedGivesTheSameGraspsWithOrWithoutAPool) {
 TEST(GraspPlannerTest, SeedsStartingOnAnAcceptedGraspAreSkipped) {
   const GraspPlanner planner;
   PlanRequest skip = ShaftRequest();
-  PlanRequest run_all = ShaftRequest();
+  // Without slid members: they give the shaft's five grasps before any seed starts on one.
+  skip.options.free_translation_slide_step = 0.0;
+  PlanRequest run_all = skip;
   run_all.options.skip_seeds_near_grasps = 0.0;
 
   const auto skipped = planner.Plan(DefaultGripper(), DefaultVolume(), skip);
