@@ -372,5 +372,25 @@ TEST(GraspPlannerTest, BadInputIsAnErrorNamingIt) {
   EXPECT_THAT(std::string(options.status().message()), ::testing::HasSubstr("max_grasps"));
 }
 
+TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
+  const GraspPlanner planner;
+  PlanRequest negative_step = ShaftRequest();
+  negative_step.options.free_translation_slide_step = -0.006;
+  PlanRequest shrinking_rms = ShaftRequest();
+  shrinking_rms.options.free_translation_max_rms_growth = 0.5;
+
+  const auto step = planner.Plan(DefaultGripper(), DefaultVolume(), negative_step);
+  const auto rms = planner.Plan(DefaultGripper(), DefaultVolume(), shrinking_rms);
+
+  EXPECT_EQ(step.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(step.status().message()),
+              ::testing::AllOf(::testing::HasSubstr("free_translation_slide_step"),
+                               ::testing::HasSubstr("-0.006")));
+  EXPECT_EQ(rms.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(rms.status().message()),
+              ::testing::AllOf(::testing::HasSubstr("free_translation_max_rms_growth"),
+                               ::testing::HasSubstr("0.5")));
+}
+
 }  // namespace
 }  // namespace fitgrasp
