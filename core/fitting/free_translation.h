@@ -14,8 +14,9 @@ namespace fitgrasp {
 /// its start put it, so one fit stands for a whole row (or patch) of equally good grasps.
 struct FreeTranslationOptions {
   /// A translation is free when its point-to-plane stiffness (eigenvalue of Σ n nᵀ over the
-  /// pairs) is at most this fraction of the stiffest one's. Two exact parallel planes give 0, a
-  /// 10 mm-radius groove's arc about 0.2 across the jaw's down axis.
+  /// pairs) is at most this fraction of the stiffest one's. Two exact parallel planes give 0;
+  /// the default gripper's grooves on a sampled 20 mm cylinder gave 0 along its axis and 0.19
+  /// across it, along the approach.
   double max_ratio = 0.05;
 };
 

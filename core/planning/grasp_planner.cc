@@ -342,14 +342,16 @@ absl::Status Validate(const PlannerOptions& o) {
   if (!(o.free_translation_slide_step >= 0.0) || !(o.free_translation_max_slide >= 0.0) ||
       !(o.free_translation_min_coverage >= 0.0 && o.free_translation_min_coverage <= 1.0) ||
       !(o.free_translation_max_rms_growth >= 1.0) ||
-      !(o.free_translation.max_ratio >= 0.0 && o.free_translation.max_ratio <= 1.0)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("free_translation_slide_step and free_translation_max_slide must be >= 0, "
-                     "free_translation_min_coverage and free_translation.max_ratio in [0, 1], "
-                     "free_translation_max_rms_growth >= 1, got ",
-                     o.free_translation_slide_step, ", ", o.free_translation_max_slide, ", ",
-                     o.free_translation_min_coverage, ", ", o.free_translation.max_ratio, " and ",
-                     o.free_translation_max_rms_growth));
+      !(o.free_translation.max_ratio >= 0.0 && o.free_translation.max_ratio <= 1.0) ||
+      !(o.free_translation_approach_angle >= 0.0 &&
+        o.free_translation_approach_angle <= 0.5 * std::numbers::pi)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "free_translation_slide_step and free_translation_max_slide must be >= 0, "
+        "free_translation_min_coverage and free_translation.max_ratio in [0, 1], "
+        "free_translation_max_rms_growth >= 1, free_translation_approach_angle in [0, pi/2], got ",
+        o.free_translation_slide_step, ", ", o.free_translation_max_slide, ", ",
+        o.free_translation_min_coverage, ", ", o.free_translation.max_ratio, ", ",
+        o.free_translation_max_rms_growth, " and ", o.free_translation_approach_angle));
   }
   if (!(o.free_rotation_spin_step >= 0.0) || !(o.free_rotation_spin_axis_angle >= 0.0) ||
       !(o.free_rotation_spin_axis_angle <= 0.5 * std::numbers::pi)) {

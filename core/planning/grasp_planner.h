@@ -88,10 +88,10 @@ struct PlannerOptions {
   /// With spins on, a fit whose free axis lies within this of its own approach gets no tilted
   /// members (turning about that axis would only spin it).
   double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.
-  /// Slid family members: a fit that leaves a translation free (a shaft slides along a groove,
-  /// flat pads over two parallel walls) is also moved along each free direction by ±step,
-  /// ±2·step, ... up to max_slide (m; step 0 = none) and each copy that still holds is checked
-  /// as a grasp of its own. The step should exceed dedup_distance.
+  /// Slid family members: a fit that was a new grasp and leaves a translation free (a shaft
+  /// slides along a groove, flat pads over two parallel walls) is also moved along each free
+  /// direction by ±step, ±2·step, ... up to max_slide (m; step 0 = none), and each copy that
+  /// still holds is checked as a grasp of its own. The step should exceed dedup_distance.
   double free_translation_slide_step = 0.006;
   double free_translation_max_slide = 0.018;
   /// A slid member is kept only if its coverage is at least this fraction of the fit's: slid

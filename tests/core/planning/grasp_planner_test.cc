@@ -378,9 +378,12 @@ TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
   negative_step.options.free_translation_slide_step = -0.006;
   PlanRequest shrinking_rms = ShaftRequest();
   shrinking_rms.options.free_translation_max_rms_growth = 0.5;
+  PlanRequest wide_angle = ShaftRequest();
+  wide_angle.options.free_translation_approach_angle = 2.0;
 
   const auto step = planner.Plan(DefaultGripper(), DefaultVolume(), negative_step);
   const auto rms = planner.Plan(DefaultGripper(), DefaultVolume(), shrinking_rms);
+  const auto angle = planner.Plan(DefaultGripper(), DefaultVolume(), wide_angle);
 
   EXPECT_EQ(step.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(step.status().message()),
@@ -390,6 +393,10 @@ TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
   EXPECT_THAT(std::string(rms.status().message()),
               ::testing::AllOf(::testing::HasSubstr("free_translation_max_rms_growth"),
                                ::testing::HasSubstr("0.5")));
+  EXPECT_EQ(angle.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(angle.status().message()),
+              ::testing::AllOf(::testing::HasSubstr("free_translation_approach_angle"),
+                               ::testing::HasSubstr(" 2")));
 }
 
 }  // namespace
