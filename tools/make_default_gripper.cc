@@ -3,16 +3,19 @@
 // electric parallel gripper. The YAML beside the meshes is written by hand; this tool only makes
 // the finger bodies and their contact faces, in the gripper frame G at the reference width.
 //
-//   make_default_gripper [--design groove|flat|bore] OUT_DIR
+//   make_default_gripper [--design groove|pin|flat|plate|bore] OUT_DIR
 //
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
-// kGrooveRadius about the x axis through the grasp centre, cut kGrooveDepth deep into the inner
-// face, so a 2·kGrooveRadius cylinder centred at the origin touches the whole groove of both
+// `radius` about the x axis through the grasp centre, cut `depth` deep into the inner
+// face, so a 2·`radius` cylinder centred at the origin touches the whole groove of both
 // fingers at the reference width (the distance between the two groove bottoms).
 // The groove is asymmetric, as on bin-picking jaws: its upper part (toward the palm, −z) runs to
-// the inner face 45.6° above the centre, its lower part stops kGrooveLowerZ below the centre and
-// the fingertip ends kTipZ below it. So a 10-30 mm round part lying on a floor can be gripped at
-// its axis: the tips stay above the floor for any part thicker than 2·kTipZ = 9 mm.
+// the inner face 45.6° above the centre, its lower part stops `lower_z` below the centre and
+// the fingertip ends `tip_z` below it. So a 10-30 mm round part lying on a floor can be gripped at
+// its axis: the tips stay above the floor for any part thicker than 2·`tip_z` = 9 mm
+// (grippers/default). Pin design (grippers/pin): the same finger cut for 12-14 mm pins and bolt
+// shanks, a 6.5 mm groove radius, 2 mm deep, on 14 mm-wide fingers (more distinct places along a 45
+// mm pin) whose tips end 3.5 mm below the axis, 2.5 mm above the floor under a 12 mm pin.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -26,20 +29,34 @@
 
 namespace {
 
-constexpr double kReferenceWidth = 0.020;  // Groove bottom to groove bottom.
-constexpr double kGrooveRadius = 0.010;
-constexpr double kGrooveDepth = 0.003;
-constexpr double kBackThickness = 0.006;  // Behind the groove bottom.
-constexpr double kPadHalfWidth = 0.010;   // Along x.
-constexpr double kGrooveLowerZ = 0.003;   // Lower end of the groove arc, below the centre.
-constexpr double kTipZ = 0.0045;          // Fingertip end, 1.5 mm past the groove's lower end.
-constexpr double kRootZ = -0.045;         // Where the finger meets the palm.
-constexpr double kTipChamfer = 0.004;     // 45° chamfer on the outer fingertip corner.
+// A grooved fingertip (grippers/default and grippers/pin).
+struct GrooveDesign {
+  double reference_width;  // Groove bottom to groove bottom.
+  double radius;
+  double depth;
+  double lower_z;         // Lower end of the groove arc, below the centre.
+  double tip_z;           // Fingertip end.
+  double pad_half_width;  // Along x.
+};
+constexpr GrooveDesign kDefaultGroove = {0.020, 0.010, 0.003, 0.003, 0.0045, 0.010};
+constexpr GrooveDesign kPinGroove = {0.014, 0.007, 0.002, 0.002, 0.0035, 0.007};
+constexpr double kReferenceWidth = kDefaultGroove.reference_width;
+constexpr double kBackThickness = 0.006;                         // Behind the groove bottom.
+constexpr double kPadHalfWidth = kDefaultGroove.pad_half_width;  // Along x (flat pads too).
+constexpr double kRootZ = -0.045;                                // Where the finger meets the palm.
+constexpr double kTipChamfer = 0.004;  // 45° chamfer on the outer fingertip corner.
 constexpr int kArcSegments = 24;
 // Flat-pad design (grippers/flat_pad): a plane pad on each finger, from the fingertip up
-// kPadHeight, the inner face above it set back kPadRelief so tall parts touch the pad only.
-constexpr double kFlatTipZ = 0.006;
-constexpr double kPadHeight = 0.014;
+// the pad height, the inner face above it set back kPadRelief so tall parts touch the pad only.
+// Plate design (grippers/plate): the same pads 5 mm tall, ending 2.5 mm below the grasp centre,
+// for plates and bars 6-10 mm thick lying flat: a 14 mm pad lifted clear of the floor beside a
+// 6 mm flat bar kept 7-12 % of its face in contact, under the planner's 15 % floor.
+struct PadDesign {
+  double tip_z;   // Fingertip end, below the grasp centre.
+  double height;  // Pad height from the fingertip up.
+};
+constexpr PadDesign kFlatPad = {0.006, 0.014};
+constexpr PadDesign kPlatePad = {0.0025, 0.005};
 constexpr double kPadRelief = 0.002;
 constexpr double kFlatTipChamfer = 0.002;
 // Bore design (grippers/bore, an internal grip): each finger is a thin blade whose outer face
@@ -59,48 +76,48 @@ struct FingerGeometry {
   std::vector<Eigen::Vector2d> groove;   // (y, z) polyline along the outline's direction.
 };
 
-// Finger on the +y side.
-FingerGeometry PositiveFinger() {
-  const double bottom = 0.5 * kReferenceWidth;                        // Groove bottom, |y|.
-  const double inner = bottom - kGrooveDepth;                         // Inner face, |y|.
-  const double back = bottom + kBackThickness;                        // Back face, |y|.
-  const double centre = bottom - kGrooveRadius;                       // Groove axis, y.
-  const double upper = -std::acos((inner - centre) / kGrooveRadius);  // Angle of the upper lip.
-  const double lower = std::asin(kGrooveLowerZ / kGrooveRadius);
-  const double lower_y = centre + kGrooveRadius * std::cos(lower);
+// Grooved finger on the +y side.
+FingerGeometry PositiveFinger(const GrooveDesign& d) {
+  const double bottom = 0.5 * d.reference_width;                 // Groove bottom, |y|.
+  const double inner = bottom - d.depth;                         // Inner face, |y|.
+  const double back = bottom + kBackThickness;                   // Back face, |y|.
+  const double centre = bottom - d.radius;                       // Groove axis, y.
+  const double upper = -std::acos((inner - centre) / d.radius);  // Angle of the upper lip.
+  const double lower = std::asin(d.lower_z / d.radius);
+  const double lower_y = centre + d.radius * std::cos(lower);
   FingerGeometry g;
   // Counter-clockwise in (y, z): root, back face, chamfered tip, up the tip's inner face to the
   // groove's lower end, the groove (z falling, toward the palm), the inner face to the root.
   g.outline = {{inner, kRootZ},
                {back, kRootZ},
-               {back, kTipZ - kTipChamfer},
-               {back - kTipChamfer, kTipZ},
-               {lower_y, kTipZ}};
+               {back, d.tip_z - kTipChamfer},
+               {back - kTipChamfer, d.tip_z},
+               {lower_y, d.tip_z}};
   for (int i = 0; i <= kArcSegments; ++i) {
     const double a = lower + (upper - lower) * i / kArcSegments;
-    const Eigen::Vector2d p(centre + kGrooveRadius * std::cos(a), kGrooveRadius * std::sin(a));
+    const Eigen::Vector2d p(centre + d.radius * std::cos(a), d.radius * std::sin(a));
     g.groove.push_back(p);
     g.outline.push_back(p);
   }
   return g;
 }
 
-// Finger on the +y side of the flat-pad design: the pad is the plane |y| = reference / 2.
-FingerGeometry PositiveFlatFinger() {
+// Finger on the +y side of a flat-pad design: the pad is the plane |y| = reference / 2.
+FingerGeometry PositiveFlatFinger(const PadDesign& d) {
   const double inner = 0.5 * kReferenceWidth;
   const double back = inner + kBackThickness;
-  const double pad_top = kFlatTipZ - kPadHeight;
+  const double pad_top = d.tip_z - d.height;
   FingerGeometry g;
   // Counter-clockwise in (y, z): root (set back), back face, chamfered tip, the pad (z falling,
   // toward the palm), a 45° relief to the set-back inner face.
   g.outline = {{inner + kPadRelief, kRootZ},
                {back, kRootZ},
-               {back, kFlatTipZ - kFlatTipChamfer},
-               {back - kFlatTipChamfer, kFlatTipZ},
-               {inner, kFlatTipZ},
+               {back, d.tip_z - kFlatTipChamfer},
+               {back - kFlatTipChamfer, d.tip_z},
+               {inner, d.tip_z},
                {inner, pad_top},
                {inner + kPadRelief, pad_top - kPadRelief}};
-  g.groove = {{inner, kFlatTipZ}, {inner, pad_top}};
+  g.groove = {{inner, d.tip_z}, {inner, pad_top}};
   return g;
 }
 
@@ -129,18 +146,20 @@ int WriteFingerMeshes(const std::filesystem::path& dir, const std::string& side,
   return 0;
 }
 
-int Write(const std::filesystem::path& dir, const std::string& side, const FingerGeometry& g) {
+// Extrudes the finger's outline and contact line over |x| <= half_width.
+int Write(const std::filesystem::path& dir, const std::string& side, const FingerGeometry& g,
+          double half_width) {
   // (u, v, w) = (y, z, x): y × z = x.
   const Eigen::Vector3d u = Eigen::Vector3d::UnitY();
   const Eigen::Vector3d v = Eigen::Vector3d::UnitZ();
-  auto body = fitgrasp::ExtrudePolygon(g.outline, -kPadHalfWidth, kPadHalfWidth, u, v);
+  auto body = fitgrasp::ExtrudePolygon(g.outline, -half_width, half_width, u, v);
   if (!body.ok()) {
     std::fprintf(stderr, "finger %s: %s\n", side.c_str(),
                  std::string(body.status().message()).c_str());
     return 1;
   }
   const fitgrasp::TriangleMesh contact =
-      fitgrasp::ExtrudePolyline(g.groove, -kPadHalfWidth, kPadHalfWidth, u, v);
+      fitgrasp::ExtrudePolyline(g.groove, -half_width, half_width, u, v);
   return WriteFingerMeshes(dir, side, *body, contact);
 }
 
@@ -195,14 +214,14 @@ int WriteBlade(const std::filesystem::path& dir, const std::string& side, const 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool flat =
-      argc == 4 && std::string(argv[1]) == "--design" && std::string(argv[2]) == "flat";
-  const bool bore =
-      argc == 4 && std::string(argv[1]) == "--design" && std::string(argv[2]) == "bore";
-  const bool groove = argc == 2 || (argc == 4 && std::string(argv[1]) == "--design" &&
-                                    std::string(argv[2]) == "groove");
-  if (!flat && !groove && !bore) {
-    std::fprintf(stderr, "usage: %s [--design groove|flat|bore] OUT_DIR\n", argv[0]);
+  const std::string design = argc == 4 && std::string(argv[1]) == "--design" ? argv[2] : "";
+  const bool plate = design == "plate";
+  const bool flat = design == "flat" || plate;
+  const bool bore = design == "bore";
+  const bool pin = design == "pin";
+  const bool groove = argc == 2 || design == "groove";
+  if (!flat && !groove && !bore && !pin) {
+    std::fprintf(stderr, "usage: %s [--design groove|pin|flat|plate|bore] OUT_DIR\n", argv[0]);
     return 2;
   }
   const std::filesystem::path dir(argv[argc - 1]);
@@ -213,6 +232,10 @@ int main(int argc, char** argv) {
                                  MirrorY(positive.arc)};
     return WriteBlade(dir, "negative", negative) | WriteBlade(dir, "positive", positive);
   }
-  const FingerGeometry positive = flat ? PositiveFlatFinger() : PositiveFinger();
-  return Write(dir, "negative", Mirror(positive)) | Write(dir, "positive", positive);
+  const GrooveDesign& design_groove = pin ? kPinGroove : kDefaultGroove;
+  const FingerGeometry positive =
+      flat ? PositiveFlatFinger(plate ? kPlatePad : kFlatPad) : PositiveFinger(design_groove);
+  const double half_width = flat ? kPadHalfWidth : design_groove.pad_half_width;
+  return Write(dir, "negative", Mirror(positive), half_width) |
+         Write(dir, "positive", positive, half_width);
 }

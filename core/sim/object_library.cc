@@ -420,7 +420,14 @@ std::vector<Entry> BuildCatalogue() {
   // flat with a 10-18 mm bore are held from inside by the bore gripper's blades; everything else
   // is held by its flat sides, which the flat-pad fingertips are made for. (The M12 flange nut's
   // 12 mm bore left the blades without force closure in 8 of 10 grasps: flat pads.)
+  // The 12-14 mm pins sit in the pin gripper's 7 mm-radius grooves (the 20 mm grooves held them
+  // on a strip); the M12 bolts stay in those: on the pin grooves they were planned 0.1-0.7 mm
+  // narrow and 6-16 of 30 failed on penetration. Plates, bars and short hexagons lying flat are
+  // held by the plate gripper's 5 mm pads, low enough to keep contact above the floor.
   const std::set<std::string> grooved_categories = {"shaft", "stepped_shaft", "pin", "bolt"};
+  const std::set<std::string> pin_ids = {"dowel_pin_d12_l45", "clevis_pin_d14_l55"};
+  const std::set<std::string> plate_ids = {"flat_bar_60x20x6", "link_plate_70x22x8",
+                                           "flange_nut_m12", "hex_standoff_af17_l30"};
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
   const std::set<std::string> bore_ids = {"hex_nut_m16", "hex_nut_m12", "bearing_ring_26x18x10",
                                           "round_spacer_d20_l25"};
@@ -432,7 +439,12 @@ std::vector<Entry> BuildCatalogue() {
   for (Entry& entry : entries) {
     entry.info.grasp.p_OF *= kMm;
     entry.info.grasp.width *= kMm;
-    if (grooved_categories.count(entry.info.category) > 0 || grooved_ids.count(entry.info.id) > 0) {
+    if (pin_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "pin";
+    } else if (plate_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "plate";
+    } else if (grooved_categories.count(entry.info.category) > 0 ||
+               grooved_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "default";
     } else if (bore_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "bore";

@@ -21,15 +21,18 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
 
   const std::vector<GripperInfo> grippers = registry.List();
-  ASSERT_EQ(grippers.size(), 4u);  // grippers/bore, default, flat_pad and thin_pad.
+  ASSERT_EQ(grippers.size(), 6u);  // grippers/bore, default, flat_pad, pin, plate, thin_pad.
   EXPECT_EQ(grippers[0].name, "bore");
   EXPECT_FALSE(grippers[0].is_default);
   EXPECT_EQ(grippers[1].name, "default");
   EXPECT_TRUE(grippers[1].is_default);
   EXPECT_EQ(grippers[2].name, "flat_pad");
   EXPECT_FALSE(grippers[2].is_default);
-  EXPECT_EQ(grippers[3].name, "thin_pad");  // Its meshes are flat_pad's, with another stroke.
-  EXPECT_DOUBLE_EQ(grippers[3].min_width, 0.002);
+  EXPECT_EQ(grippers[3].name, "pin");
+  EXPECT_DOUBLE_EQ(grippers[3].min_width, 0.008);
+  EXPECT_EQ(grippers[4].name, "plate");
+  EXPECT_EQ(grippers[5].name, "thin_pad");  // Its meshes are flat_pad's, with another stroke.
+  EXPECT_DOUBLE_EQ(grippers[5].min_width, 0.002);
   EXPECT_THAT(grippers[1].source, HasSubstr("file:"));
   EXPECT_EQ(grippers[1].sha256.size(), 64u);
   EXPECT_DOUBLE_EQ(grippers[1].max_width, 0.030);
@@ -118,11 +121,12 @@ TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
 
   EXPECT_THAT(registry.Find("vacuum"), StatusIs(absl::StatusCode::kNotFound,
                                                 HasSubstr("unknown gripper 'vacuum' (loaded: "
-                                                          "bore, default, flat_pad, thin_pad)")));
-  // No configured default: the only gripper is the default, of four none is.
+                                                          "bore, default, flat_pad, pin, plate, "
+                                                          "thin_pad)")));
+  // No configured default: the only gripper is the default, of six none is.
   EXPECT_THAT(one.Find(""), IsOk());
   EXPECT_THAT(registry.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition,
-                                          HasSubstr("no default gripper (4 loaded)")));
+                                          HasSubstr("no default gripper (6 loaded)")));
   EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 

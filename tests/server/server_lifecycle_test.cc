@@ -153,7 +153,7 @@ TEST(ServerLifecycleTest, ServerInfoReportsVersionsLimitsGrippersAndTheEmptyDete
   EXPECT_EQ(info->limits.queue_depth, 3);
   EXPECT_EQ(info->limits.max_cloud_points, 250'000);
   EXPECT_GE(info->limits.max_receive_message_bytes, 12 * 250'000);
-  ASSERT_EQ(info->grippers.size(), 4u);  // The shipped bore, default, flat_pad and thin_pad.
+  ASSERT_EQ(info->grippers.size(), 6u);  // The six shipped grippers/ folders.
   EXPECT_EQ(info->grippers[0].sha256.size(), 64u);
   EXPECT_EQ(info->default_gripper, "default");
   ASSERT_EQ(info->models.size(), 1u);
@@ -162,7 +162,7 @@ TEST(ServerLifecycleTest, ServerInfoReportsVersionsLimitsGrippersAndTheEmptyDete
   EXPECT_THAT(info->explorers, Contains("baseline"));
   EXPECT_EQ(info->planner_options.size(), ListPlannerOverrides().size());
   ASSERT_THAT(grippers, IsOk());
-  ASSERT_EQ(grippers->size(), 4u);
+  ASSERT_EQ(grippers->size(), 6u);
   EXPECT_EQ((*grippers)[0].sha256, info->grippers[0].sha256);
 }
 

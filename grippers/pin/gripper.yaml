@@ -1,0 +1,41 @@
+# fitgrasp pin gripper: the same LEHF20-class parallel jaw as grippers/default, with fingertips
+# cut for 12-14 mm pins and bolt shanks. Format: docs/gripper-format.md.
+# Meshes: `make_default_gripper --design pin grippers/pin` (tools/make_default_gripper.cc), drawn
+# in the gripper frame G at width.reference.
+#
+# Each fingertip has a concave cylindrical groove of radius 6.5 mm, 2 mm deep, running along x
+# over the finger's 14 mm width: a 13 mm pin lying across the jaws sits in both grooves at once.
+# The tips end 3.5 mm below the groove axis, so they stay 2.5 mm above the floor under a 12 mm pin.
+format_version: 1
+name: pin
+description: "Parallel jaw, 8-24 mm stroke, 6.5 mm-radius cylindrical groove fingertips for pins"
+units: m
+frame:                      # the meshes are drawn in G already
+  jaw_axis: [0, 1, 0]       # finger 'positive' opens along +y
+  approach_axis: [0, 0, 1]  # out of the palm, toward the part
+  origin: [0, 0, 0]         # midway between the groove bottoms
+width:
+  min: 0.008                # d_min
+  max: 0.024                # d_max
+  initial: 0.014            # d0, where ISF starts
+  reference: 0.014          # the width the finger meshes are drawn at
+fingers:
+  - name: left
+    side: negative
+    body: finger_negative_body.stl
+    contact: finger_negative_contact.stl
+  - name: right
+    side: positive
+    body: finger_positive_body.stl
+    contact: finger_positive_contact.stl
+palm:                       # gripper body between the finger roots (z = -45 mm) and the wrist
+  - name: body
+    box: {size: [0.050, 0.070, 0.030], xyz: [0, 0, -0.060]}
+wrist:                      # adapter plate / wrist up to the robot's tool flange
+  - name: adapter
+    cylinder: {radius: 0.025, length: 0.040, xyz: [0, 0, -0.095]}
+flange: {xyz: [0, 0, -0.115], rpy: [0, 0, 0]}   # robot tool flange T in G
+sampling:
+  contact_spacing: 0.0015   # contact-surface sample spacing at the finest pyramid level
+collision:
+  contact_allowance: 0.001  # scene points this close to a contact face are contact, not collision
