@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 
 #include "core/common/status_macros.h"
+#include "core/fitting/bore_centre.h"
 #include "core/planning/finger_seating.h"
 
 namespace fitgrasp {
@@ -256,8 +257,17 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
          t += o.free_rotation_spin_step) {
       spins.push_back(t);
     }
-    const FreeRotation approach{.axis = o.explorer.pose.approach_axis_C.normalized(),
-                                .point = run.checked->X_CG.translation()};
+    FreeRotation approach{.axis = o.explorer.pose.approach_axis_C.normalized(),
+                          .point = run.checked->X_CG.translation()};
+    // Blades in a bore are spun about the bore's axis, not about their own grasp point.
+    if (o.spin_about_bore_centre && gripper.grip() == GripKind::kInternal) {
+      const Eigen::Matrix3Xd& p_GP = gripper.contact_samples(0).p_GP;
+      if (const std::optional<Eigen::Vector3d> centre =
+              BoreCentre(scene.pyramid(), run.checked->X_CG, 0.5 * run.checked->width,
+                         p_GP.row(2).minCoeff(), p_GP.row(2).maxCoeff())) {
+        approach.point = *centre;
+      }
+    }
     // The fit error's normal term follows which estimated normals a turned finger meets: on a
     // 16 mm nut bore the spun members' errors were 1.7-12x the original's at 76-100 % coverage.
     // Check's own limits (RMS, coverage, collision) judge them instead; the score ranks them.

@@ -88,6 +88,9 @@ struct PlannerOptions {
   /// With spins on, a fit whose free axis lies within this of its own approach gets no tilted
   /// members (turning about that axis would only spin it).
   double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.
+  /// An internal grip's blades are spun about the axis of the bore they stand in (BoreCentre,
+  /// fitted to the scene's wall points) rather than about their grasp point, when it is found.
+  bool spin_about_bore_centre = true;
   /// Slid family members: a fit that was a new grasp and leaves a translation free (a shaft
   /// slides along a groove, flat pads over two parallel walls) is also moved along each free
   /// direction by ±step, ±2·step, ... up to max_slide (m; step 0 = none), and each copy that

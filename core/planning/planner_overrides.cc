@@ -105,6 +105,8 @@ const std::vector<Entry>& Entries() {
                     "largest residual growth of a slid member, as a factor of the fit's"),
       FITGRASP_REAL("free_translation_max_ratio", free_translation.max_ratio, 0.0, 1.0,
                     "stiffness ratio below which a translation counts as free"),
+      FITGRASP_FLAG("spin_about_bore_centre", spin_about_bore_centre,
+                    "spin an internal grip about its bore's fitted axis (0/1)"),
       FITGRASP_FLAG("free_rotation_polish_tilted", free_rotation.polish_tilted,
                     "polish tilted family members with level-0 ISF (0/1)"),
       FITGRASP_FLAG("seat_fingers", seat_fingers,
