@@ -13,9 +13,9 @@
 // the inner face 45.6° above the centre, its lower part stops `lower_z` below the centre and
 // the fingertip ends `tip_z` below it. So a 10-30 mm round part lying on a floor can be gripped at
 // its axis: the tips stay above the floor for any part thicker than 2·`tip_z` = 9 mm
-// (grippers/default). Pin design (grippers/pin): the same finger cut for 12-14 mm pins and bolt
-// shanks, a 6.5 mm groove radius, 2 mm deep, on 14 mm-wide fingers (more distinct places along a 45
-// mm pin) whose tips end 3.5 mm below the axis, 2.5 mm above the floor under a 12 mm pin.
+// (grippers/default). Pin design (grippers/pin): the same finger cut for 12-14 mm pins, a 7 mm
+// groove radius, 2 mm deep, on 14 mm-wide fingers (more distinct places along a 45 mm pin)
+// whose tips end 3.5 mm below the axis, 2.5 mm above the floor under a 12 mm pin.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

@@ -32,9 +32,9 @@ struct BoreCentreOptions {
 /// touching opposite walls, already centre the grasp, so only the circle's x_G offset is used.
 /// nullopt when there are too few points, too few of them near the chord, or the circle's
 /// radius is off.
-/// A two-blade fit holds a round bore at its chord as well as at its diameter: blades standing
-/// 1.2 mm off an 18 mm bore's axis open to 17.85 mm and still touch the wall, and spun about
-/// their own grasp point they press one blade 1.2 mm into it.
+/// A two-blade fit holds a round bore at its chord as well as at its diameter: on an 18 mm bore
+/// the blades opened to 17.85 mm (by the chord, 1.2 mm off the axis) and still touched the wall,
+/// and spun about their own grasp point they pressed one blade 1.0-1.25 mm into it.
 std::optional<Eigen::Vector3d> BoreCentre(const ScenePyramid& scene, const Eigen::Isometry3d& X_CG,
                                           double radius, double z_min_G, double z_max_G,
                                           const BoreCentreOptions& options = {});
