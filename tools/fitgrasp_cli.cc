@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <thread>
@@ -174,6 +175,7 @@ struct PlanArgs {
   uint64_t seed = 1;
   std::vector<std::string> overrides;
   std::string render;
+  std::string trace;  // JSON Lines file: one object per ISF run (start, fit, verdict).
   bool json = false;
   bool quiet = false;
   std::string server;  // HOST:PORT of a fitgrasp-server to plan on instead of in-process.
@@ -217,6 +219,33 @@ nlohmann::json GraspJson(const GraspCandidate& g) {
           {"family_tilt", g.family_tilt},
           {"family_slide", g.family_slide},
           {"found_after_ms", g.found_after_s * 1e3}};
+}
+
+// One ISF run for `plan --trace`: where it started, what it fitted and what became of it.
+nlohmann::json SeedOutcomeJson(const SeedOutcome& o) {
+  const Eigen::Quaterniond q0(o.seed.X_CG.linear());
+  const Eigen::Vector3d p0 = o.seed.X_CG.translation();
+  nlohmann::json j = {{"seed_index", o.seed.index},
+                      {"region", o.seed.region},
+                      {"start",
+                       {{"position", {p0.x(), p0.y(), p0.z()}},
+                        {"quaternion_wxyz", {q0.w(), q0.x(), q0.y(), q0.z()}},
+                        {"width", o.seed.width}}},
+                      {"verdict", o.verdict},
+                      {"family_accepted", o.family_accepted}};
+  if (o.fitted) {
+    const GraspCandidate& g = o.fit;
+    const Eigen::Quaterniond q(g.X_CG.linear());
+    const Eigen::Vector3d p = g.X_CG.translation();
+    j["fit"] = {{"position", {p.x(), p.y(), p.z()}},
+                {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}},
+                {"width", g.width},
+                {"point_to_plane_rms", g.point_to_plane_rms},
+                {"normal_error", g.normal_error},
+                {"coverage", g.coverage},
+                {"correspondences", {g.correspondences[0], g.correspondences[1]}}};
+  }
+  return j;
 }
 
 // `plan --server`: the same request on a running fitgrasp-server, with the gripper of the same
@@ -285,6 +314,15 @@ int RunPlan(const PlanArgs& args) {
   if (!cloud.ok()) return Fail(cloud.status());
   request.cloud = *std::move(cloud);
   request.seed = args.seed;
+  request.record_seeds = !args.trace.empty();
+  if (request.record_seeds && !std::ofstream(args.trace)) {  // Refuse before planning.
+    return Fail(
+        absl::InvalidArgumentError(absl::StrCat("cannot write --trace file '", args.trace, "'")));
+  }
+  if (request.record_seeds && !args.server.empty()) {
+    return Fail(
+        absl::InvalidArgumentError("--trace plans in-process; it cannot be used with --server"));
+  }
   // The gripper file's planner defaults first: the command line wins over them.
   if (absl::Status s = ApplyGripperPlannerDefaults(gripper->spec(), &request.options); !s.ok())
     return Fail(s);
@@ -321,6 +359,15 @@ int RunPlan(const PlanArgs& args) {
   const auto result = args.server.empty() ? planner.Plan(*gripper, *volume, request, on_grasp)
                                           : PlanOnServer(args, gripper->name(), request, on_grasp);
   if (!result.ok()) return Fail(result.status());
+  if (!args.trace.empty()) {
+    std::ofstream trace(args.trace);
+    for (const SeedOutcome& o : result->seed_outcomes) trace << SeedOutcomeJson(o).dump() << '\n';
+    if (!trace) {
+      return Fail(
+          absl::UnavailableError(absl::StrCat("cannot write --trace file '", args.trace, "'")));
+    }
+    if (!args.quiet) std::fprintf(stderr, "fitgrasp: wrote %s\n", args.trace.c_str());
+  }
   if (!args.render.empty()) {
     const std::string title =
         absl::StrCat(result->grasps.size(), " grasps, ", result->isf_runs, " ISF runs, ",
@@ -437,7 +484,7 @@ int main(int argc, char** argv) {
   plan_cmd
       ->add_option("--gripper", plan.gripper,
                    "Gripper YAML, a folder holding gripper.yaml, or a shipped gripper's name "
-                   "(default, flat_pad, thin_pad, bore)")
+                   "(default, flat_pad, thin_pad, bore, pin, plate)")
       ->capture_default_str();
   plan_cmd->add_option("--explorer", plan.explorer, "baseline (k-means + guided sampling)")
       ->capture_default_str();
@@ -456,6 +503,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--set", plan.overrides,
                        "Planner option name=value (repeatable; see --list-options)");
   plan_cmd->add_option("--render", plan.render, "Draw the grasps over the depth view into a PNG");
+  plan_cmd->add_option("--trace", plan.trace,
+                       "Write every ISF run (start, fit, verdict) as JSON Lines to this file");
   bool list_options = false;
   plan_cmd->add_flag("--list-options", list_options, "List the options --set accepts and exit");
   plan_cmd->add_flag("--json", plan.json, "One JSON object per grasp, then a summary object");

@@ -9,6 +9,7 @@
 
 #include "core/common/status_macros.h"
 #include "core/fitting/bore_centre.h"
+#include "core/fitting/shaft_axis.h"
 #include "core/planning/finger_seating.h"
 
 namespace fitgrasp {
@@ -184,6 +185,34 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
   if (fit.ok() && fit->ok() && o.align_free_rotation) {
     run.free = FreeRotationOfFit(gripper, scene.pyramid(), *fit, o.isf, o.free_rotation);
   }
+  // A groove's free axis across the approach is a shaft's: the fit is turned onto the shaft's
+  // axis as the scene shows it (ShaftAxis) before it is aligned and tilted about it, and again
+  // after the alignment, whose level-0 polish may pitch it back.
+  std::optional<Eigen::Vector3d> shaft;
+  if (run.free && o.align_to_shaft_axis && gripper.grip() != GripKind::kInternal &&
+      !Spins(*run.free, *fit, o) &&
+      std::abs(run.free->axis.normalized().dot(fit->X_CG.linear().col(0))) >=
+          std::cos(ShaftAxisOptions{}.max_angle)) {
+    shaft = ShaftAxis(scene.pyramid(), *run.free);
+  }
+  // Turns `f` about the free axis's point so that its direction `along_C` lies on the shaft.
+  auto onto_shaft = [&](absl::StatusOr<IsfResult>& f, const Eigen::Vector3d& along_C) {
+    if (!shaft || !f.ok() || !f->ok()) return false;
+    const Eigen::Vector3d u =
+        along_C.dot(*shaft) >= 0.0 ? along_C.normalized() : -along_C.normalized();
+    const double angle = std::acos(std::clamp(u.dot(*shaft), -1.0, 1.0));
+    if (angle <= o.shaft_axis_min_turn || angle > ShaftAxisOptions{}.max_angle) return false;
+    Eigen::Isometry3d turn = Eigen::Isometry3d::Identity();
+    turn.linear() = Eigen::Quaterniond::FromTwoVectors(u, *shaft).toRotationMatrix();
+    turn.translation() = run.free->point - turn.linear() * run.free->point;
+    IsfResult turned =
+        RescoreMovedFit(gripper, scene.pyramid(), *f, turn * f->X_CG, f->width, o.isf);
+    if (!turned.ok()) return false;
+    f = std::move(turned);
+    return true;
+  };
+  if (onto_shaft(fit, run.free ? run.free->axis : Eigen::Vector3d::UnitX()))
+    run.free->axis = *shaft;
   if (run.free) {
     absl::StatusOr<std::vector<FreeRotationMember>> aligned =
         TurnAboutFreeRotation(gripper, scene.pyramid(), *fit, *run.free,
@@ -196,6 +225,7 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
       fit = aligned.status();
     } else if (!aligned->empty()) {
       fit = std::move(aligned->front().fit);
+      if (fit.ok()) onto_shaft(fit, fit->X_CG.linear().col(0));
     }
   }
   if ((o.free_rotation_spin_step > 0.0 || o.free_translation_slide_step > 0.0) && fit.ok() &&
@@ -513,21 +543,32 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
     // Accept in seed order: identical seeds give identical output on any pool. First the
     // aligned fits, then the tilted members of the seeds worth it.
     std::vector<double> regrets(seeds.size(), 1.0);
-    std::vector<int> tilt;  // Seeds whose tilted members are checked.
+    std::vector<int> tilt;                            // Seeds whose tilted members are checked.
+    std::vector<size_t> outcome_of(seeds.size(), 0);  // Index into result.seed_outcomes.
     for (size_t i = 0; i < seeds.size(); ++i) {
       if (skipped[i]) continue;
       ++result.isf_runs;
       SeedEvaluation& e = runs[i].aligned;
       bool new_grasp = false;
+      std::string verdict = "accepted";
       if (!e.accepted) {
         regrets[i] = e.regret;
         ++result.rejections[e.reason];
+        verdict = e.reason;
       } else if (const double r = offer(e); r < 0.0) {
         ++result.duplicates;
         regrets[i] = std::min(1.0, e.regret + 0.25);  // Like kDuplicateRegret.
+        verdict = "duplicate";
       } else {
         regrets[i] = r;
         new_grasp = true;
+      }
+      if (request.record_seeds) {
+        outcome_of[i] = result.seed_outcomes.size();
+        result.seed_outcomes.push_back({.seed = seeds[i],
+                                        .verdict = std::move(verdict),
+                                        .fitted = e.reason.rfind("isf:", 0) != 0,
+                                        .fit = e.grasp});
       }
       if (WorthFamily(runs[i], new_grasp)) tilt.push_back(static_cast<int>(i));
     }
@@ -550,6 +591,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
         if (accepted.size() > before) {
           ++result.tilted_grasps;
           regrets[i] = std::min(regrets[i], r);
+          if (request.record_seeds) ++result.seed_outcomes[outcome_of[i]].family_accepted;
         }
       }
       ex->Report(seeds[i], regrets[i]);

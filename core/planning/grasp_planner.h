@@ -88,6 +88,15 @@ struct PlannerOptions {
   /// With spins on, a fit whose free axis lies within this of its own approach gets no tilted
   /// members (turning about that axis would only spin it).
   double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.
+  /// An external grip whose fit leaves a rotation free across the approach along x_G (a shaft
+  /// in a groove) is turned onto the shaft's axis as the scene's points show it (ShaftAxis),
+  /// before and after the alignment, when that differs by more than shaft_axis_min_turn (rad,
+  /// 0.5°). Off by default: with the groove gripper the 20 mm shaft passed 30 of 30 grasps
+  /// (plan seeds 1-3) instead of 22, but the stepped shafts and bolts lost more (40 parts:
+  /// 241 / 230 / 214 passing against 240 / 221 / 220); grippers/pin turns it on (dowel pin 6 ->
+  /// 10 grasps on seed 2, its other figures unchanged). docs/planner.md.
+  bool align_to_shaft_axis = false;
+  double shaft_axis_min_turn = 0.008726646259971648;
   /// An internal grip's blades are spun about the axis of the bore they stand in (BoreCentre,
   /// fitted to the scene's wall points) rather than about their grasp point, when it is found.
   bool spin_about_bore_centre = true;
@@ -136,6 +145,18 @@ struct PlanRequest {
   std::optional<BinModel> bin = std::nullopt;      ///< Bin walls/floor as obstacles.
   uint64_t seed = 1;                               ///< Every random choice derives from it.
   PlannerOptions options = {};
+  /// Record every ISF run's start, fit and verdict in PlanResult::seed_outcomes (for
+  /// diagnosis: `fitgrasp plan --trace`).
+  bool record_seeds = false;
+};
+
+/// What became of one ISF run (PlanRequest::record_seeds).
+struct SeedOutcome {
+  Seed seed;                ///< Where ISF started.
+  std::string verdict;      ///< "accepted", "duplicate" or the rejection reason (isf:*, ...).
+  bool fitted = false;      ///< ISF converged: `fit` holds its (checked) pose and terms.
+  GraspCandidate fit;       ///< Valid when `fitted`.
+  int family_accepted = 0;  ///< Tilted, spun or slid members of this fit accepted as grasps.
 };
 
 /// Cooperative stop signals, checked between ISF runs.
@@ -166,6 +187,7 @@ struct PlanResult {
   double total_ms = 0.0;
   /// Set when no grasp was found: the most common rejection, in words.
   std::string no_grasp_reason;
+  std::vector<SeedOutcome> seed_outcomes;  ///< In run order; only with record_seeds.
 };
 
 /// Receives each accepted grasp (rank not yet known) as soon as its batch has been checked, in

@@ -299,6 +299,40 @@ TEST(GraspPlannerTest, SameSeedGivesTheSameGraspsWithOrWithoutAPool) {
   EXPECT_EQ(a->isf_runs, b->isf_runs);
 }
 
+TEST(GraspPlannerTest, RecordsWhatBecameOfEveryIsfRunWhenAsked) {
+  const GraspPlanner planner;
+  PlanRequest request = ShaftRequest();
+  request.options.max_isf_runs = 30;
+  request.options.max_grasps = 100;  // Run the whole budget: some runs fail, some duplicate.
+
+  const auto quiet = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+  request.record_seeds = true;
+  const auto traced = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(quiet.ok() && traced.ok());
+  EXPECT_TRUE(quiet->seed_outcomes.empty());
+  ASSERT_EQ(static_cast<int>(traced->seed_outcomes.size()), traced->isf_runs);
+  std::map<std::string, int> verdicts;
+  int grasps = 0;
+  for (const SeedOutcome& o : traced->seed_outcomes) {
+    ++verdicts[o.verdict];
+    grasps += (o.verdict == "accepted" ? 1 : 0) + o.family_accepted;
+    if (o.verdict == "accepted" || o.verdict == "duplicate") {
+      EXPECT_TRUE(o.fitted);
+    }
+    if (o.fitted) {
+      EXPECT_GT(o.fit.width, 0.0) << o.verdict;
+    }
+    EXPECT_GE(o.seed.index, 0);
+  }
+  // Recording changes nothing, and the outcomes add up to the result's counts.
+  EXPECT_EQ(traced->grasps.size(), quiet->grasps.size());
+  EXPECT_EQ(grasps, static_cast<int>(traced->grasps.size()));
+  EXPECT_EQ(verdicts["duplicate"], traced->duplicates);
+  for (const auto& [reason, n] : traced->rejections) EXPECT_EQ(verdicts[reason], n) << reason;
+  EXPECT_GT(verdicts["accepted"], 0);
+}
+
 TEST(GraspPlannerTest, SeedsStartingOnAnAcceptedGraspAreSkipped) {
   const GraspPlanner planner;
   PlanRequest skip = ShaftRequest();
