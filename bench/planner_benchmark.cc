@@ -25,6 +25,7 @@
 #include "core/common/thread_pool.h"
 #include "core/planning/bin_model.h"
 #include "core/planning/grasp_planner.h"
+#include "core/planning/planner_overrides.h"
 #include "core/sim/scene_generator.h"
 #include "tests/testing/synthetic.h"
 
@@ -73,6 +74,12 @@ absl::StatusOr<BenchScene> MakeScene(const SceneOptions& options, double budget_
   out.request.cloud = std::move(scene->cloud);
   out.request.bin = bin;
   out.request.seed = kPlanSeed;
+  // The default gripper's YAML planner section, as `fitgrasp plan` and the server apply it.
+  if (absl::Status s =
+          ApplyGripperPlannerDefaults(testing::DefaultGripper().spec(), &out.request.options);
+      !s.ok()) {
+    return s;
+  }
   out.request.options.max_grasps = kMaxGrasps;
   out.request.options.max_isf_runs = kMaxIsfRuns;
   out.request.options.time_budget_s = budget_s;

@@ -3,7 +3,7 @@
 // electric parallel gripper. The YAML beside the meshes is written by hand; this tool only makes
 // the finger bodies and their contact faces, in the gripper frame G at the reference width.
 //
-//   make_default_gripper [--design groove|pin|flat|plate|bore] OUT_DIR
+//   make_default_gripper [--design groove|pin|flat|plate|thin|bore] OUT_DIR
 //
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
 // `radius` about the x axis through the grasp centre, cut `depth` deep into the inner
@@ -41,22 +41,25 @@ struct GrooveDesign {
 constexpr GrooveDesign kDefaultGroove = {0.020, 0.010, 0.003, 0.003, 0.0045, 0.010};
 constexpr GrooveDesign kPinGroove = {0.014, 0.007, 0.002, 0.002, 0.0035, 0.007};
 constexpr double kReferenceWidth = kDefaultGroove.reference_width;
-constexpr double kBackThickness = 0.006;                         // Behind the groove bottom.
-constexpr double kPadHalfWidth = kDefaultGroove.pad_half_width;  // Along x (flat pads too).
-constexpr double kRootZ = -0.045;                                // Where the finger meets the palm.
-constexpr double kTipChamfer = 0.004;  // 45° chamfer on the outer fingertip corner.
+constexpr double kBackThickness = 0.006;  // Behind the groove bottom.
+constexpr double kRootZ = -0.045;         // Where the finger meets the palm.
+constexpr double kTipChamfer = 0.004;     // 45° chamfer on the outer fingertip corner.
 constexpr int kArcSegments = 24;
 // Flat-pad design (grippers/flat_pad): a plane pad on each finger, from the fingertip up
 // the pad height, the inner face above it set back kPadRelief so tall parts touch the pad only.
 // Plate design (grippers/plate): the same pads 5 mm tall, ending 2.5 mm below the grasp centre,
 // for plates and bars 6-10 mm thick lying flat: a 14 mm pad lifted clear of the floor beside a
 // 6 mm flat bar kept 7-12 % of its face in contact, under the planner's 15 % floor.
+// Thin design (grippers/thin_pad): flat_pad's pads and fingers cut to 10 mm wide (x), so they
+// find room along the 20-25 mm walls of profiles standing on end.
 struct PadDesign {
-  double tip_z;   // Fingertip end, below the grasp centre.
-  double height;  // Pad height from the fingertip up.
+  double tip_z;       // Fingertip end, below the grasp centre.
+  double height;      // Pad height from the fingertip up.
+  double half_width;  // Along x.
 };
-constexpr PadDesign kFlatPad = {0.006, 0.014};
-constexpr PadDesign kPlatePad = {0.0025, 0.005};
+constexpr PadDesign kFlatPad = {0.006, 0.014, 0.010};
+constexpr PadDesign kPlatePad = {0.0025, 0.005, 0.010};
+constexpr PadDesign kThinPad = {0.006, 0.014, 0.005};
 constexpr double kPadRelief = 0.002;
 constexpr double kFlatTipChamfer = 0.002;
 // Bore design (grippers/bore, an internal grip): each finger is a thin blade whose outer face
@@ -216,12 +219,13 @@ int WriteBlade(const std::filesystem::path& dir, const std::string& side, const 
 int main(int argc, char** argv) {
   const std::string design = argc == 4 && std::string(argv[1]) == "--design" ? argv[2] : "";
   const bool plate = design == "plate";
-  const bool flat = design == "flat" || plate;
+  const bool thin = design == "thin";
+  const bool flat = design == "flat" || plate || thin;
   const bool bore = design == "bore";
   const bool pin = design == "pin";
   const bool groove = argc == 2 || design == "groove";
   if (!flat && !groove && !bore && !pin) {
-    std::fprintf(stderr, "usage: %s [--design groove|pin|flat|plate|bore] OUT_DIR\n", argv[0]);
+    std::fprintf(stderr, "usage: %s [--design groove|pin|flat|plate|thin|bore] OUT_DIR\n", argv[0]);
     return 2;
   }
   const std::filesystem::path dir(argv[argc - 1]);
@@ -233,9 +237,9 @@ int main(int argc, char** argv) {
     return WriteBlade(dir, "negative", negative) | WriteBlade(dir, "positive", positive);
   }
   const GrooveDesign& design_groove = pin ? kPinGroove : kDefaultGroove;
-  const FingerGeometry positive =
-      flat ? PositiveFlatFinger(plate ? kPlatePad : kFlatPad) : PositiveFinger(design_groove);
-  const double half_width = flat ? kPadHalfWidth : design_groove.pad_half_width;
+  const PadDesign& pad = plate ? kPlatePad : thin ? kThinPad : kFlatPad;
+  const FingerGeometry positive = flat ? PositiveFlatFinger(pad) : PositiveFinger(design_groove);
+  const double half_width = flat ? pad.half_width : design_groove.pad_half_width;
   return Write(dir, "negative", Mirror(positive), half_width) |
          Write(dir, "positive", positive, half_width);
 }

@@ -89,12 +89,10 @@ struct PlannerOptions {
   /// members (turning about that axis would only spin it).
   double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.
   /// An external grip whose fit leaves a rotation free across the approach along x_G (a shaft
-  /// in a groove) is turned onto the shaft's axis as the scene's points show it (ShaftAxis),
+  /// in a groove) is turned onto the shaft's axis as the scene's normals show it (ShaftAxis),
   /// before and after the alignment, when that differs by more than shaft_axis_min_turn (rad,
-  /// 0.5°). Off by default: with the groove gripper the 20 mm shaft passed 30 of 30 grasps
-  /// (plan seeds 1-3) instead of 22, but the stepped shafts and bolts lost more (40 parts:
-  /// 241 / 230 / 214 passing against 240 / 221 / 220); grippers/pin turns it on (dowel pin 6 ->
-  /// 10 grasps on seed 2, its other figures unchanged). docs/planner.md.
+  /// 0.5°). Off by default; the groove grippers (grippers/default, grippers/pin) turn it on:
+  /// the 20 mm shaft passed 30 of 30 grasps over plan seeds 1-3 instead of 22 (docs/planner.md).
   bool align_to_shaft_axis = false;
   double shaft_axis_min_turn = 0.008726646259971648;
   /// An internal grip's blades are spun about the axis of the bore they stand in (BoreCentre,

@@ -38,3 +38,5 @@ sampling:
   contact_spacing: 0.0015   # contact-surface sample spacing at the finest pyramid level
 collision:
   contact_allowance: 0.001  # scene points this close to a contact face are contact, not collision
+planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
+  align_to_shaft_axis: 1    # turn fits onto the shaft's axis as the cloud shows it: 20 mm shaft 22 -> 30 of 30 passing (docs/planner.md)

@@ -40,4 +40,4 @@ sampling:
 collision:
   contact_allowance: 0.001  # scene points this close to a contact face are contact, not collision
 planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
-  align_to_shaft_axis: 1    # turn fits onto the pin's axis as the cloud shows it: dowel 6 -> 10 grasps on plan seed 2 (docs/planner.md)
+  align_to_shaft_axis: 1    # turn fits onto the pin's axis as the cloud shows it, as grippers/default (docs/planner.md)

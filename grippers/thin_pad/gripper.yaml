@@ -1,13 +1,16 @@
-# fitgrasp thin-pad gripper: grippers/flat_pad's plane pads on fingers mounted 8 mm closer, so
-# the same 20 mm stroke spans 2-22 mm: for the thin walls of profiles and brackets (4-5 mm legs),
-# held across their thickness. Format: docs/gripper-format.md.
-# Meshes: grippers/flat_pad's (`make_default_gripper --design flat`), drawn at width 20 mm.
+# fitgrasp thin-pad gripper: plane pads on narrow fingers mounted 8 mm closer than flat_pad's, so
+# a 20 mm stroke spans 2-22 mm: for the thin walls of profiles and brackets (4-5 mm legs), held
+# across their thickness. Format: docs/gripper-format.md.
+# Meshes: `make_default_gripper --design thin`, drawn at width 20 mm.
 #
-# Each pad is a 20 mm (x) by 14 mm (z) plane at |y| = width / 2, running from the fingertip up;
-# the inner face above it is set back 2 mm. Width = distance between the two pads.
+# Each pad is a 10 mm (x) by 14 mm (z) plane at |y| = width / 2, running from the fingertip up;
+# the inner face above it is set back 2 mm. Width = distance between the two pads. 10 mm, not
+# flat_pad's 20 mm: a 20 mm pad fits a U-channel's 21 mm inner leg at one place only and crosses
+# a T-profile's stem from its flange (profiles, plan seeds 1-3: 34 grasps, 30 passing -> 56, 55;
+# docs/planner.md).
 format_version: 1
 name: thin_pad
-description: "Parallel jaw, 2-22 mm stroke, 20 x 14 mm flat fingertip pads for thin walls"
+description: "Parallel jaw, 2-22 mm stroke, 10 x 14 mm flat fingertip pads for thin walls"
 units: m
 width:
   min: 0.002
@@ -17,12 +20,12 @@ width:
 fingers:
   - name: left
     side: negative
-    body: ../flat_pad/finger_negative_body.stl
-    contact: ../flat_pad/finger_negative_contact.stl
+    body: finger_negative_body.stl
+    contact: finger_negative_contact.stl
   - name: right
     side: positive
-    body: ../flat_pad/finger_positive_body.stl
-    contact: ../flat_pad/finger_positive_contact.stl
+    body: finger_positive_body.stl
+    contact: finger_positive_contact.stl
 palm:
   - name: body
     box: {size: [0.050, 0.070, 0.030], xyz: [0, 0, -0.060]}

@@ -31,7 +31,7 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   EXPECT_EQ(grippers[3].name, "pin");
   EXPECT_DOUBLE_EQ(grippers[3].min_width, 0.008);
   EXPECT_EQ(grippers[4].name, "plate");
-  EXPECT_EQ(grippers[5].name, "thin_pad");  // Its meshes are flat_pad's, with another stroke.
+  EXPECT_EQ(grippers[5].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
   EXPECT_DOUBLE_EQ(grippers[5].min_width, 0.002);
   EXPECT_THAT(grippers[1].source, HasSubstr("file:"));
   EXPECT_EQ(grippers[1].sha256.size(), 64u);
@@ -74,11 +74,18 @@ TEST(ModelRegistryTest, RegistrationErrorsNameTheProblem) {
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("finger_positive_body.stl")));
   EXPECT_THAT(registry.Register(files.yaml, extra, false),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("meshes[spare.stl]")));
-  // Planner defaults are checked at registration, not at the first plan.
-  EXPECT_THAT(registry.Register(files.yaml + "planner:\n  max_grapes: 3\n", files.meshes, false),
+  // Planner defaults are checked at registration, not at the first plan. `line` goes into the
+  // YAML's planner section (the default gripper has one).
+  auto with_planner = [&](const std::string& line) {
+    std::string yaml = files.yaml;
+    const size_t at = yaml.find("\nplanner:");
+    if (at == std::string::npos) return yaml + "planner:\n  " + line + "\n";
+    return yaml.insert(yaml.find('\n', at + 1) + 1, "  " + line + "\n");
+  };
+  EXPECT_THAT(registry.Register(with_planner("max_grapes: 3"), files.meshes, false),
               StatusIs(absl::StatusCode::kInvalidArgument,
                        HasSubstr("field 'planner.max_grapes': unknown planner option")));
-  EXPECT_THAT(registry.Register(files.yaml + "planner:\n  max_grasps: 0\n", files.meshes, false),
+  EXPECT_THAT(registry.Register(with_planner("max_grasps: 0"), files.meshes, false),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("planner.max_grasps")));
   EXPECT_THAT(
       registry.Register(files.yaml, garbage, false),

@@ -13,6 +13,7 @@
 
 #include "client/grasp_client.h"
 #include "core/planning/grasp_planner.h"
+#include "core/planning/planner_overrides.h"
 #include "proto/convert/convert.h"
 #include "tests/server/server_process.h"
 #include "tests/testing/status_matchers.h"
@@ -107,7 +108,9 @@ TEST_F(ServerPlanTest, StreamedOrderMatchesTheInProcessPlanner) {
   PlanRequest local;
   local.cloud = convert::RoundToWirePrecision(request.cloud);
   local.seed = *request.seed;
-  const auto options = ApplyOverrides(PlannerOptions{}, request.overrides, request.max_grasps);
+  PlannerOptions base;  // As the server: the gripper's YAML planner section, then overrides.
+  ASSERT_THAT(ApplyGripperPlannerDefaults(testing::DefaultGripper().spec(), &base), IsOk());
+  const auto options = ApplyOverrides(base, request.overrides, request.max_grasps);
   ASSERT_THAT(options, IsOk());
   local.options = *options;
   const auto volume = GripperCollisionVolume::Create(testing::DefaultGripper());
