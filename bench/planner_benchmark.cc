@@ -167,20 +167,20 @@ void BM_PlanSingleObject(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanSingleObject)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The same with finger seating (PlannerOptions::seat_fingers, which the flat-pad gripper turns
-// on), to read its cost as a ratio measured in the same run.
-void BM_PlanSingleObjectSeated(benchmark::State& state) {
+// The same without finger seating (PlannerOptions::seat_fingers, which the default gripper's
+// YAML turns on), to read seating's cost as a ratio measured in the same run.
+void BM_PlanSingleObjectUnseated(benchmark::State& state) {
   const absl::StatusOr<BenchScene>& scene = SingleObjectScene();
   if (!scene.ok()) {
     state.SkipWithError(std::string(scene.status().message()).c_str());
     return;
   }
   state.SetLabel(kSingleObjectPart);
-  BenchScene seated = *scene;
-  seated.request.options.seat_fingers = true;
-  PlanLoop(state, seated);
+  BenchScene unseated = *scene;
+  unseated.request.options.seat_fingers = false;
+  PlanLoop(state, unseated);
 }
-BENCHMARK(BM_PlanSingleObjectSeated)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PlanSingleObjectUnseated)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Scene preparation alone (what every plan pays before its first ISF run), split by stage.
 void BM_PrepareSingleObject(benchmark::State& state) {

@@ -64,10 +64,11 @@ struct PlannerOptions {
   double floor_clearance_sigmas = 0.0;
   double max_floor_lift = 0.006;  ///< Metres; 0 disables the lift.
   /// Move each finger out to where it touches the surface after fitting (SeatFingers). Off by
-  /// default: the flat-pad gripper turns it on (its pads sink into round parts: a 20 mm
-  /// spacer gave 7 grasps, none passing, without it; 6 of 6 pass with it). For the groove
-  /// gripper it changed little (83 of 91 pass against 80 of 90) and made BM_PlanSingleObject
-  /// take 66 ISF runs instead of 37 (more duplicates on the way to 10 grasps).
+  /// default; the shipped grippers' YAML turns it on for the pads (they sink into round parts:
+  /// a 20 mm spacer gave 7 grasps, none passing, without it; 6 of 6 pass with it) and for the
+  /// groove gripper (a round groove on a hexagon bar sinks in past the bar's corners: 20 of 30
+  /// grasps passed over plan seeds 1-3 without it, 29 of 30 with it). BM_PlanSingleObject
+  /// takes 19.2-20.5 ms without it, 21.2-22.3 ms with it (medians, two runs).
   bool seat_fingers = false;
   FreeRotationOptions free_rotation = {};
   /// Past the paper: a fit with a free rotation (a shaft in a groove) is a family of equally

@@ -40,3 +40,4 @@ collision:
   contact_allowance: 0.001  # scene points this close to a contact face are contact, not collision
 planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
   align_to_shaft_axis: 1    # turn fits onto the shaft's axis as the cloud shows it: 20 mm shaft 22 -> 30 of 30 passing (docs/planner.md)
+  seat_fingers: 1           # stop each groove where it touches: hex bar 20 -> 29 of 30 passing over plan seeds 1-3 (docs/planner.md)
