@@ -417,7 +417,8 @@ std::vector<Entry> BuildCatalogue() {
   AddProfilesAndBrackets(&entries);
   AddGearsHooksHandles(&entries);
   // Round parts lying on their side sit in the default gripper's grooves; nuts and rings lying
-  // flat with a 10-18 mm bore are held from inside by the bore gripper's blades; everything else
+  // flat with a 10-18 mm bore (and the O-ring's 16 mm) are held from inside by the bore
+  // gripper's blades; everything else
   // is held by its flat sides, which the flat-pad fingertips are made for. (The M12 flange nut's
   // 12 mm bore left the blades without force closure in 8 of 10 grasps: flat pads.)
   // The 12-14 mm pins sit in the pin gripper's 7 mm-radius grooves (the 20 mm grooves held them
@@ -430,8 +431,10 @@ std::vector<Entry> BuildCatalogue() {
   const std::set<std::string> plate_ids = {"flat_bar_60x20x6", "link_plate_70x22x8",
                                            "flange_nut_m12", "hex_standoff_af17_l30"};
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
+  // The O-ring is held from inside too, its inner equator 3 mm above the floor: flat pads, the
+  // grooves and the plate pads gave it no grasp, the blades 10 of 10 passing (plan seeds 1-3).
   const std::set<std::string> bore_ids = {"hex_nut_m16", "hex_nut_m12", "bearing_ring_26x18x10",
-                                          "round_spacer_d20_l25"};
+                                          "round_spacer_d20_l25", "o_ring_28x6"};
   // Profiles and the angle bracket stand on an edge or a leg: their 4-5 mm walls are held across
   // their thickness by the thin-pad stroke (2-22 mm). (The Z-bracket gave 3 passing grasps with
   // flat pads and none with thin ones.)

@@ -1,6 +1,6 @@
 # fitgrasp bore gripper: the same LEHF20-class parallel jaw as grippers/default, with two thin
-# blades that go into a bore closed and open against its wall (an internal grip), for rings,
-# nuts, washers and bushings lying flat. Format: docs/gripper-format.md.
+# blades that go into a bore closed and open against its wall (an internal grip), for nuts
+# and rings lying flat (an O-ring too). Format: docs/gripper-format.md.
 # Meshes: `make_default_gripper --design bore grippers/bore` (tools/make_default_gripper.cc).
 #
 # Each blade's outer face is a convex arc of radius 6 mm about the z axis, 7 mm wide (x) and
@@ -39,7 +39,9 @@ collision:
 planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
   side_completion: 1        # the bore's hidden wall below its rim is the grasp face
   seed_centre_steps: 3      # start the closed blades in the middle of a ring
-  floor_clearance_sigmas: 3 # the blades reach down into flat parts: stay above the floor noise
+  isf_levels: 3             # on a 4th, coarser level the blades lost a 6 mm O-ring's bore (196 of 200 runs)
+                            # floor clearance 1.5 mm, not 3 sigma = 2.7 mm: the band reaches the O-ring's
+                            # inner equator 3 mm up (0 -> 30 of 30 passing, plan seeds 1-3; docs/planner.md)
   free_rotation_spin_step: 0.3142  # a bore lets the blades turn about the approach: 18° members
   seed_cone_half_angle: 0         # start upright: the blades' tilt in a bore is barely constrained
   reach_cone_half_angle: 0.087    # and keep them within 5° of the bin's down axis (ground truth

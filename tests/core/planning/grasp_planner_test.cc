@@ -184,7 +184,11 @@ TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
   std::vector<Eigen::Vector3d> closing;
   for (const GraspCandidate& g : with->grasps) {
     EXPECT_TRUE(g.collision_free);
-    EXPECT_NEAR(g.width, 0.016, 0.001);                       // The blades open onto the bore wall.
+    // The blades open onto the 16 mm bore wall: the fits stop short of it (15.1-15.8 mm with
+    // four ISF levels, 14.8-15.8 mm with the three grippers/bore uses since 2026-12-18; the jaw
+    // opens the rest of the way onto the wall).
+    EXPECT_GT(g.width, 0.0145);
+    EXPECT_LT(g.width, 0.0165);
     EXPECT_LT(g.X_CG.translation().head<2>().norm(), 0.001);  // On the ring's axis.
     EXPECT_GT(g.approach_C.z(), std::cos(0.09));              // Down the axis.
     closing.push_back(g.X_CG.linear().col(1));
