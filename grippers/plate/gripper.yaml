@@ -42,3 +42,5 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   seat_fingers: 1           # a plane pad on a round part sinks in when fitted: seat it on contact
   free_rotation_max_ratio: 0.6  # a pad turns in its own plane almost freely on a wall strip
   max_floor_lift: 0.012     # ISF sinks the low pads up to 12 mm into the floor beside a flat bar
+  free_translation_slide_step: 0.0052  # slides just over dedup's 5 mm, as grippers/pin
+                                       # (6 mm before: link plate 9 -> 10 grasps on plan seed 3)
