@@ -42,7 +42,8 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   isf_levels: 3             # on a 4th, coarser level the blades lost a 6 mm O-ring's bore (196 of 200 runs)
                             # floor clearance 1.5 mm, not 3 sigma = 2.7 mm: the band reaches the O-ring's
                             # inner equator 3 mm up (0 -> 30 of 30 passing, plan seeds 1-3; docs/planner.md)
-  free_rotation_spin_step: 0.3142  # a bore lets the blades turn about the approach: 18° members
+  free_rotation_spin_step: 0.2793  # a bore lets the blades turn about the approach: 16° members
+                                  # (18° left the M12 nut at 9 grasps on plan seed 1: two spins failed)
   seed_cone_half_angle: 0         # start upright: the blades' tilt in a bore is barely constrained
   reach_cone_half_angle: 0.087    # and keep them within 5° of the bin's down axis (ground truth
                                   # failed blades tilted 15° across a 10 mm ring)
