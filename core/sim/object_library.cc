@@ -418,9 +418,9 @@ std::vector<Entry> BuildCatalogue() {
   AddGearsHooksHandles(&entries);
   // Round parts lying on their side sit in the default gripper's grooves; nuts and rings lying
   // flat with a 10-18 mm bore (and the O-ring's 16 mm) are held from inside by the bore
-  // gripper's blades; everything else
-  // is held by its flat sides, which the flat-pad fingertips are made for. (The M12 flange nut's
-  // 12 mm bore left the blades without force closure in 8 of 10 grasps: flat pads.)
+  // gripper's blades; everything else is held by its flat sides, which the flat-pad fingertips
+  // are made for. (The M12 flange nut's 12 mm bore left the blades without force closure in 8
+  // of 10 grasps: flat pads.)
   // The 12-14 mm pins sit in the pin gripper's 7 mm-radius grooves (the 20 mm grooves held them
   // on a strip); the M12 bolts stay in those: in the pin grooves the carriage bolt's grasps came
   // out down to 11.1 mm wide on its 12 mm shank and 17 of 30 failed with the fingers 1.0-1.5 mm
