@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Issue [3/7] "must show": every library part alone in the bin -> fitgrasp plan -> fitgrasp-eval.
 #   bench/single_object_eval.sh [BUILD_DIR] [OUT_DIR] [-- extra fitgrasp plan options]
-# Prints one line per part (grasps planned, grasps passing the ground-truth evaluation) and the
-# totals the issue asks for: parts with >= 10 collision-free grasps, share of grasps that pass.
+# Prints one line per part (grasps planned, grasps passing the ground-truth evaluation, whether
+# the top-ranked one does) and the totals the issue asks for: parts with >= 10 collision-free
+# grasps, share of grasps that pass; then in how many parts the top-ranked grasp passes.
 # Each part is planned and evaluated with the shipped gripper made for it (the library's
 # "gripper": grippers/default or grippers/flat_pad); GRIPPER=PATH uses one gripper for all.
 set -euo pipefail
@@ -19,8 +20,8 @@ mkdir -p "$out"
 root="$(cd "$(dirname "$0")/.." && pwd)"
 library="$("$sim" --list-objects --json)"
 ids="${PARTS:-$(python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))' <<< "$library")}"
-total_parts=0; parts_ok=0; total_grasps=0; total_pass=0
-printf '%-28s %-9s %7s %7s %9s\n' part gripper planned passed plan_ms
+total_parts=0; parts_ok=0; total_grasps=0; total_pass=0; with_grasps=0; top_total=0
+printf '%-28s %-9s %7s %7s %5s %9s\n' part gripper planned passed top1 plan_ms
 for id in $ids; do
   dir="$out/$id"
   [ -f "$dir/scene.json" ] || "$sim" --out "$dir" --ids "$id" --objects 1 --seed 11 --quiet
@@ -28,19 +29,22 @@ for id in $ids; do
   "$plan" plan --scene "$dir" --gripper "$gripper" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
   planned=$(grep -c '"position"' "$dir/grasps.jsonl" || true)
   ms=$(tail -1 "$dir/grasps.jsonl" | python3 -c 'import json,sys; print(int(json.load(sys.stdin)["summary"]["plan_ms"]))')
-  passed=0
+  passed=0; top="-"
   if [ "$planned" -gt 0 ]; then
-    passed=$("$eval" --scene "$dir" --grasps "$dir/grasps.jsonl" --gripper "$gripper" --json | python3 -c '
+    read -r passed top < <("$eval" --scene "$dir" --grasps "$dir/grasps.jsonl" --gripper "$gripper" --json | python3 -c '
 import json,sys
-n=0
+ok=[]
 for line in sys.stdin:
     o=json.loads(line)
-    if "summary" not in o and o.get("success"): n+=1
-print(n)')
+    if "summary" not in o: ok.append(bool(o.get("success")))
+print(sum(ok), "yes" if ok and ok[0] else "no")')
+    with_grasps=$((with_grasps+1))
+    [ "$top" = yes ] && top_total=$((top_total+1))
   fi
-  printf '%-28s %-9s %7d %7d %9d\n' "$id" "$(basename "$gripper")" "$planned" "$passed" "$ms"
+  printf '%-28s %-9s %7d %7d %5s %9d\n' "$id" "$(basename "$gripper")" "$planned" "$passed" "$top" "$ms"
   total_parts=$((total_parts+1)); total_grasps=$((total_grasps+planned)); total_pass=$((total_pass+passed))
   [ "$planned" -ge 10 ] && parts_ok=$((parts_ok+1))
 done
 echo "parts with >= 10 collision-free grasps: $parts_ok / $total_parts"
 echo "grasps passing fitgrasp-eval: $total_pass / $total_grasps"
+echo "top-ranked grasp passes: $top_total of $with_grasps parts with a grasp"

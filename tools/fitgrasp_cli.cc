@@ -214,6 +214,7 @@ nlohmann::json GraspJson(const GraspCandidate& g) {
           {"coverage", g.coverage},
           {"collision_free", g.collision_free},
           {"reachable", g.reachable},
+          {"clear_approach", g.clear_approach},
           {"score", g.score},
           {"seed_index", g.seed_index},
           {"family_tilt", g.family_tilt},

@@ -23,6 +23,9 @@ struct GraspCandidate {
   std::array<int, 2> correspondences = {0, 0};
   bool collision_free = true;  ///< Whole gripper, approach and closing checked free.
   bool reachable = true;       ///< Inside the approach cone and workspace.
+  /// The approach also clear with the gripper shifted by CollisionCheckOptions::approach_margin
+  /// either way across it; grasps without that margin rank after those with it.
+  bool clear_approach = true;
   double score = 0.0;          ///< 0..1, higher is better; monotone in fit_error.
   int rank = -1;               ///< Position in the final best-first list (0 = best).
   int seed_index = -1;         ///< Which ISF start produced it.

@@ -132,6 +132,48 @@ bool SceneCollisionChecker::CountInBox(const AlignedBox& box, int needed, Visit&
   return false;
 }
 
+bool SceneCollisionChecker::ApproachHits(const GripperCollisionVolume::Part& part,
+                                         const Eigen::Isometry3d& X_CG, double dy_open,
+                                         double distance, int needed, int* point) const {
+  const Eigen::Isometry3d X_GC = X_CG.inverse();
+  return CountInBox(
+      PosedBounds(Shifted(part.volume.bounds(), dy_open), X_CG, distance), needed,
+      [&](int i) {
+        const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy_open, 0);
+        return part.volume.ContainsSwept(p, distance);
+      },
+      point);
+}
+
+CollisionVerdict SceneCollisionChecker::CheckApproach(const GripperCollisionVolume& gripper,
+                                                      const Eigen::Isometry3d& X_CG, double width,
+                                                      const CollisionCheckOptions& options,
+                                                      const char* phase) const {
+  const GripperModel& model = gripper.gripper();
+  const double open_width = model.ApproachWidth(width, options.pregrasp_clearance);
+  const int needed = std::max(1, options.min_points);
+  const double m = options.approach_margin;
+  std::vector<Eigen::Vector3d> shifts = {Eigen::Vector3d::Zero()};
+  if (m > 0.0) {
+    for (const Eigen::Vector3d& d : {Eigen::Vector3d(m, 0, 0), Eigen::Vector3d(-m, 0, 0),
+                                     Eigen::Vector3d(0, m, 0), Eigen::Vector3d(0, -m, 0)}) {
+      shifts.push_back(d);
+    }
+  }
+  for (const GripperCollisionVolume::Part& part : gripper.parts()) {
+    const double dy_open =
+        part.finger >= 0 ? model.FingerOffset(part.finger, open_width).translation().y() : 0.0;
+    int point = -1;
+    for (const Eigen::Vector3d& d : shifts) {
+      if (ApproachHits(part, X_CG * Eigen::Translation3d(d), dy_open, options.approach_distance,
+                       needed, &point)) {
+        return {false, part.name, phase, point};
+      }
+    }
+  }
+  return {};
+}
+
 CollisionVerdict SceneCollisionChecker::Check(const GripperCollisionVolume& gripper,
                                               const Eigen::Isometry3d& X_CG, double width,
                                               const CollisionCheckOptions& options) const {
@@ -164,15 +206,7 @@ CollisionVerdict SceneCollisionChecker::Check(const GripperCollisionVolume& grip
       return hit(part.name, "grasp");
     }
     // Approach: swept back along −z_G, fingers opened.
-    const AlignedBox approach_box =
-        PosedBounds(Shifted(part.volume.bounds(), dy_open), X_CG, options.approach_distance);
-    if (CountInBox(
-            approach_box, needed,
-            [&](int i) {
-              const Eigen::Vector3d p = X_GC * points_.col(i) - Eigen::Vector3d(0, dy_open, 0);
-              return part.volume.ContainsSwept(p, options.approach_distance);
-            },
-            &point)) {
+    if (ApproachHits(part, X_CG, dy_open, options.approach_distance, needed, &point)) {
       return hit(part.name, "approach");
     }
     // Closing: fingers at intermediate widths between open and fitted. For an internal grip, a

@@ -29,6 +29,10 @@ struct CollisionCheckOptions {
   /// this and the gripper's contact_allowance (the planner raises it to 3x the fit's residual on
   /// noisy clouds).
   double contact_allowance = 0.0;
+  /// CheckApproach sweeps the gripper shifted by this much either way across the approach (along
+  /// x_G and y_G) as well, metres (0 = only where it is). The planner ranks grasps whose approach
+  /// lacks this margin after those that have it (GraspCandidate::clear_approach).
+  double approach_margin = 0.003;
 };
 
 /// Which part of the gripper hit the scene, and when.
@@ -76,9 +80,22 @@ class SceneCollisionChecker {
   CollisionVerdict Check(const GripperCollisionVolume& gripper, const Eigen::Isometry3d& X_CG,
                          double width, const CollisionCheckOptions& options = {}) const;
 
+  /// The approach alone (as Check's "approach" phase: swept back along −z_G with the fingers
+  /// opened from `width`), the verdict's phase named `phase`. For obstacles that only block the
+  /// way in, such as the space hidden behind seen surfaces (SampleHiddenSpace).
+  CollisionVerdict CheckApproach(const GripperCollisionVolume& gripper,
+                                 const Eigen::Isometry3d& X_CG, double width,
+                                 const CollisionCheckOptions& options = {},
+                                 const char* phase = "approach") const;
+
   int size() const { return static_cast<int>(points_.cols()); }
 
  private:
+  // Whether `part`, its fingers shifted by dy_open along y_G, swept back along −z_G by
+  // `distance` from X_CG, holds `needed` obstacle points (the last one in *point).
+  bool ApproachHits(const GripperCollisionVolume::Part& part, const Eigen::Isometry3d& X_CG,
+                    double dy_open, double distance, int needed, int* point) const;
+
   // Calls visit(i) for the obstacle points in the grid cells overlapping `box` (frame C) until
   // `needed` of them returned true; returns whether that many did (the last one in *last).
   template <typename Visit>

@@ -153,6 +153,11 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
     e.regret = Regret(fit_term, true, false);
     return e;
   }
+  if (collision_options.approach_margin > 0.0) {
+    g.clear_approach = scene.obstacles()
+                           .CheckApproach(collision, fit->X_CG, fit->width, collision_options)
+                           .collision_free;
+  }
   e.accepted = true;
   e.regret = Regret(fit_term, false, false);
   return e;
@@ -597,9 +602,11 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
       ex->Report(seeds[i], regrets[i]);
     }
   }
-  std::stable_sort(
-      accepted.begin(), accepted.end(),
-      [](const GraspCandidate& a, const GraspCandidate& b) { return a.score > b.score; });
+  std::stable_sort(accepted.begin(), accepted.end(),
+                   [](const GraspCandidate& a, const GraspCandidate& b) {
+                     if (a.clear_approach != b.clear_approach) return a.clear_approach;
+                     return a.score > b.score;
+                   });
   for (size_t i = 0; i < accepted.size(); ++i) accepted[i].rank = static_cast<int>(i);
   result.grasps = std::move(accepted);
   if (result.grasps.empty()) {

@@ -136,6 +136,8 @@ const std::vector<Entry>& Entries() {
                     "straight approach checked free, m"),
       FITGRASP_REAL("pregrasp_clearance", collision.pregrasp_clearance, 0.0, 0.1,
                     "jaw release per side from the fitted width for the approach, m"),
+      FITGRASP_REAL("approach_margin", collision.approach_margin, 0.0, 0.01,
+                    "grasps whose approach is not clear by this much across it rank last, m"),
       FITGRASP_INT("collision_min_points", collision.min_points, 1, 1000,
                    "obstacle points needed inside a part to call it a collision"),
       FITGRASP_REAL("scene_voxel", scene.voxel, 0.0, 0.05, "voxel the cloud is thinned on, m"),

@@ -363,6 +363,7 @@ void ToProto(const GraspCandidate& g, int index, v1::GraspCandidate* out) {
   out->set_found_after_s(g.found_after_s);
   out->set_family_tilt(g.family_tilt);
   out->set_family_slide(g.family_slide);
+  out->set_clear_approach(g.clear_approach);
 }
 
 GraspCandidate FromProto(const v1::GraspCandidate& in) {
@@ -388,6 +389,7 @@ GraspCandidate FromProto(const v1::GraspCandidate& in) {
   g.found_after_s = in.found_after_s();
   g.family_tilt = in.family_tilt();
   g.family_slide = in.family_slide();
+  g.clear_approach = in.clear_approach();
   return g;
 }
 

@@ -174,6 +174,7 @@ TEST(ProtoConvertTest, GraspRoundTripIsExact) {
   g.correspondences = {12, 14};
   g.collision_free = true;
   g.reachable = false;
+  g.clear_approach = false;
   g.score = 0.83;
   g.seed_index = 17;
   g.found_after_s = 0.123;
@@ -189,6 +190,7 @@ TEST(ProtoConvertTest, GraspRoundTripIsExact) {
   EXPECT_EQ(back.width, g.width);
   EXPECT_EQ(back.correspondences, g.correspondences);
   EXPECT_FALSE(back.reachable);
+  EXPECT_FALSE(back.clear_approach);
   EXPECT_EQ(back.seed_index, 17);
   EXPECT_EQ(back.found_after_s, 0.123);
   EXPECT_EQ(back.family_tilt, 0.35);

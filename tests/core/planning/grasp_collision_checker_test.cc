@@ -79,6 +79,26 @@ TEST(GraspCollisionCheckerTest, NeighbourBesideTheFittedFingerBlocksTheOpenJaw) 
   EXPECT_EQ(at_open_width.phase, "grasp");
 }
 
+TEST(GraspCollisionCheckerTest, ApproachMarginFindsANeighbourJustBehindTheOpenFinger) {
+  // 2 mm behind the +y finger's back at the 30 mm approach opening (y = 21 mm), above the
+  // groove: missed by the opened finger, inside it shifted 3 mm across the approach.
+  Eigen::Matrix3Xd points_C(3, 1);
+  points_C.col(0) = kX_CG * Eigen::Vector3d(0.0, 0.023, -0.008);
+  const SceneCollisionChecker checker(points_C);
+  auto approach = [&](double margin) {
+    return checker.CheckApproach(Volume(), kX_CG, 0.020,
+                                 {.min_points = 1, .approach_margin = margin}, "margin");
+  };
+
+  EXPECT_TRUE(checker.Check(Volume(), kX_CG, 0.020, {.min_points = 1}).collision_free);
+  EXPECT_TRUE(approach(0.0).collision_free);
+  EXPECT_TRUE(approach(0.001).collision_free);
+  const CollisionVerdict tight = approach(0.003);
+  EXPECT_FALSE(tight.collision_free);
+  EXPECT_EQ(tight.part, "finger:right");
+  EXPECT_EQ(tight.phase, "margin");
+}
+
 TEST(GraspCollisionCheckerTest, ASingleOutlierInThePalmDoesNotVetoButThreePointsDo) {
   const std::vector<Eigen::Vector3d> one = {{0.0, 0.0, -0.060}};
   const std::vector<Eigen::Vector3d> three = {

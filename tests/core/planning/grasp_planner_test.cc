@@ -387,11 +387,11 @@ TEST(GraspPlannerTest, CancelStopsBeforeTheNextBatch) {
   EXPECT_LE(result->isf_runs, ShaftRequest().options.batch_size * 8);
 }
 
-// Appends a vertical plate of points (normals toward -y) at y = `y`, spanning the shaft's length
-// and from the table (z = 0.5) up to 30 mm above it.
-PointCloud WithPlateAt(PointCloud cloud, double y) {
+// Appends a vertical plate of points (normals toward -y) at y = `y`, from x = x_min to x_max
+// (default: the shaft's length and beyond) and from the table (z = 0.5) up to 30 mm above it.
+PointCloud WithPlateAt(PointCloud cloud, double y, double x_min = -0.05, double x_max = 0.05) {
   std::vector<Eigen::Vector3d> plate;
-  for (double x = -0.05; x <= 0.05; x += 0.001) {
+  for (double x = x_min; x <= x_max + 1e-9; x += 0.001) {
     for (double z = 0.47; z <= 0.5; z += 0.001) plate.emplace_back(x, y, z);
   }
   const Eigen::Index n = cloud.size();
@@ -423,6 +423,36 @@ TEST(GraspPlannerTest, APlateWhereTheFingerMustGoRejectsEveryFitAsACollision) {
   EXPECT_TRUE(blocked->grasps.empty());
   EXPECT_THAT(blocked->no_grasp_reason, ::testing::HasSubstr("collides"));
   EXPECT_GE(free->grasps.size(), 1u) << free->no_grasp_reason;
+}
+
+TEST(GraspPlannerTest, GraspsWithoutApproachMarginRankAfterThoseWithIt) {
+  // A plate along the shaft's x > 0 half, 22.5 mm from its axis: 1.5 mm behind the back of the
+  // opened +y finger there (21 mm), so within the 3 mm approach margin but not in the way.
+  const GraspPlanner planner;
+  PlanRequest request = ShaftRequest();
+  request.cloud = WithPlateAt(request.cloud, 0.0225, 0.0, 0.05);
+  request.options.max_grasps = 10;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  int level_clear = 0, level_tight = 0;
+  bool seen_tight = false;
+  for (const GraspCandidate& g : result->grasps) {
+    EXPECT_FALSE(seen_tight && g.clear_approach) << "a clear grasp ranked after a tight one";
+    seen_tight = seen_tight || !g.clear_approach;
+    if (g.family_tilt != 0.0) continue;  // Tilted fingers come nearer the table either way.
+    const double x = g.X_CG.translation().x();
+    if (x > 0.005) {  // Fingers beside the plate.
+      EXPECT_FALSE(g.clear_approach) << "x " << x;
+      ++level_tight;
+    } else if (x < -0.012) {  // Fingers and margin clear of its end.
+      EXPECT_TRUE(g.clear_approach) << "x " << x;
+      ++level_clear;
+    }
+  }
+  EXPECT_GE(level_clear, 1);
+  EXPECT_GE(level_tight, 1);
 }
 
 TEST(GraspPlannerTest, ATableAloneGivesNoGraspAndSaysWhy) {
