@@ -44,3 +44,5 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   max_floor_lift: 0.012     # ISF sinks the low pads up to 12 mm into the floor beside a flat bar
   free_translation_slide_step: 0.0052  # slides just over dedup's 5 mm, as grippers/pin
                                        # (6 mm before: link plate 9 -> 10 grasps on plan seed 3)
+  free_rotation_spin_step: 0.3491  # pads on a round flange turn about the approach: 20° members
+                                  # (flange nut 8, 9, 2 -> 10, 10, 7 grasps on plan seeds 1-3)
