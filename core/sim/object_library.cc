@@ -421,13 +421,15 @@ std::vector<Entry> BuildCatalogue() {
   // gripper's blades; everything else is held by its flat sides, which the flat-pad fingertips
   // are made for. (The M12 flange nut's 12 mm bore left the blades without force closure in 8
   // of 10 grasps: flat pads.)
-  // The 12-14 mm pins sit in the pin gripper's 7 mm-radius grooves (the 20 mm grooves held them
-  // on a strip); the M12 bolts stay in those: in the pin grooves the carriage bolt's grasps came
-  // out down to 11.1 mm wide on its 12 mm shank and 17 of 30 failed with the fingers 1.0-1.5 mm
-  // in it (plan seeds 1-3), the hex bolt gave 5-7 grasps. Plates, bars and short hexagons lying
-  // flat are held by the plate gripper's 5 mm pads, low enough to keep contact above the floor.
+  // The 12-14 mm pins and the M12 carriage bolt's shank sit in the pin gripper's 7 mm-radius
+  // grooves (the 20 mm grooves held them on a strip; the carriage bolt 7, 8, 8 grasps there
+  // against 10, 10, 10 in the pin grooves, plan seeds 1-3, 22 of 30 passing). The M12 hex bolt
+  // stays in the 20 mm grooves: 13 of 13 passing there, 15 of 21 in the pin grooves. Plates,
+  // bars and short hexagons lying flat are held by the plate gripper's 5 mm pads, low enough to
+  // keep contact above the floor.
   const std::set<std::string> grooved_categories = {"shaft", "stepped_shaft", "pin", "bolt"};
-  const std::set<std::string> pin_ids = {"dowel_pin_d12_l45", "clevis_pin_d14_l55"};
+  const std::set<std::string> pin_ids = {"dowel_pin_d12_l45", "clevis_pin_d14_l55",
+                                         "carriage_bolt_m12_l60"};
   const std::set<std::string> plate_ids = {"flat_bar_60x20x6", "link_plate_70x22x8",
                                            "flange_nut_m12", "hex_standoff_af17_l30"};
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
