@@ -158,7 +158,7 @@ void AddPinsAndBolts(std::vector<Entry>* e) {
                 }});
   e->push_back(
       {{"carriage_bolt_m12_l60", "carriage bolt M12 x 60, dome head 26 mm", "bolt",
-        Feature("dome head diameter 26 mm", {0, 0, -27.75}, kX, 26)},
+        Feature("shank diameter 12 mm", {0, 0, 5}, kX, 12)},
        [] {
          // Dome: a spherical cap of base radius 13 and height 5.5 on a 1.5 mm rim.
          const double a = 13, h = 5.5;
