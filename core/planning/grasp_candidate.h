@@ -26,7 +26,7 @@ struct GraspCandidate {
   /// The approach also clear with the gripper shifted by CollisionCheckOptions::approach_margin
   /// either way across it; grasps without that margin rank after those with it.
   bool clear_approach = true;
-  double score = 0.0;          ///< 0..1, higher is better; monotone in fit_error.
+  double score = 0.0;          ///< 0..1, higher is better; falls with point_to_plane_rms.
   int rank = -1;               ///< Position in the final best-first list (0 = best).
   int seed_index = -1;         ///< Which ISF start produced it.
   int region = -1;             ///< Explorer region (k-means cluster / detector box).

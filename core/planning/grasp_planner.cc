@@ -108,7 +108,7 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
   g.approach_C = fit->X_CG.linear().col(2);
   g.approach_distance = o.collision.approach_distance;
   g.pregrasp_width = gripper.ApproachWidth(fit->width, o.collision.pregrasp_clearance);
-  g.score = 1.0 / (1.0 + fit->fit_error / o.score_fit_error);
+  g.score = 1.0 / (1.0 + fit->point_to_plane_rms / o.score_rms);
   if (fit->width_at_limit) {
     e.reason = "width_limit";
     e.regret = Regret(1.0, false, false);
@@ -371,6 +371,11 @@ absl::Status Validate(const PlannerOptions& o) {
   if (o.max_isf_runs < 1)
     return absl::InvalidArgumentError(
         absl::StrCat("max_isf_runs must be >= 1, got ", o.max_isf_runs));
+  if (!(o.score_rms > 0.0))
+    return absl::InvalidArgumentError(absl::StrCat("score_rms must be > 0 m, got ", o.score_rms));
+  if (!(o.collision.approach_margin >= 0.0))
+    return absl::InvalidArgumentError(absl::StrCat("collision.approach_margin must be >= 0 m, got ",
+                                                   o.collision.approach_margin));
   if (o.batch_size < 1 || o.batch_size > 256) {
     return absl::InvalidArgumentError(
         absl::StrCat("batch_size must be in [1, 256], got ", o.batch_size));

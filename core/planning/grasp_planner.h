@@ -49,8 +49,11 @@ struct PlannerOptions {
   double skip_seeds_near_grasps = 0.005;
   /// Fingers are mirror images: a grasp turned by π about its approach axis is the same grasp.
   bool symmetric_fingers = true;
-  /// Fit error at which the score is 0.5 (score = 1 / (1 + fit_error / score_fit_error)), m².
-  double score_fit_error = 1e-6;
+  /// Point-to-plane RMS at which the score is 0.5 (score = 1 / (1 + rms / score_rms)), m. The
+  /// score ranks grasps by how closely the fingertips lie on the cloud, not by ISF's fit error
+  /// (which also weighs normals): on 40 single-part scenes over plan seeds 1-3 the top-ranked
+  /// grasp passed ground truth for 93 of 99 parts with a grasp ranked by fit error, 96 by RMS.
+  double score_rms = 0.0005;
   /// Turn fits with a free rotation (round parts in grooves) toward the approach axis
   /// (AlignFreeRotation) before checking them.
   bool align_free_rotation = true;

@@ -502,6 +502,22 @@ TEST(GraspPlannerTest, BadInputIsAnErrorNamingIt) {
   EXPECT_THAT(std::string(options.status().message()), ::testing::HasSubstr("max_grasps"));
 }
 
+TEST(GraspPlannerTest, BadRankingOptionsAreErrorsNamingTheValue) {
+  const GraspPlanner planner;
+  PlanRequest zero_rms = ShaftRequest();
+  zero_rms.options.score_rms = 0.0;
+  PlanRequest negative_margin = ShaftRequest();
+  negative_margin.options.collision.approach_margin = -0.001;
+
+  const auto rms = planner.Plan(DefaultGripper(), DefaultVolume(), zero_rms);
+  const auto margin = planner.Plan(DefaultGripper(), DefaultVolume(), negative_margin);
+
+  EXPECT_EQ(rms.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(rms.status().message()), ::testing::HasSubstr("score_rms must be > 0"));
+  EXPECT_EQ(margin.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(margin.status().message()), ::testing::HasSubstr("-0.001"));
+}
+
 TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
   const GraspPlanner planner;
   PlanRequest negative_step = ShaftRequest();
