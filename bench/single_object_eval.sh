@@ -5,7 +5,7 @@
 # the top-ranked one does) and the totals the issue asks for: parts with >= 10 collision-free
 # grasps, share of grasps that pass; then in how many parts the top-ranked grasp passes.
 # Each part is planned and evaluated with the shipped gripper made for it (the library's
-# "gripper": grippers/default or grippers/flat_pad); GRIPPER=PATH uses one gripper for all.
+# "gripper", one of grippers/*); GRIPPER=PATH uses one gripper for all.
 set -euo pipefail
 build="${1:-build}"
 out="${2:-/tmp/fitgrasp-single}"

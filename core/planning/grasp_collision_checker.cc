@@ -147,19 +147,14 @@ bool SceneCollisionChecker::ApproachHits(const GripperCollisionVolume::Part& par
 
 CollisionVerdict SceneCollisionChecker::CheckApproach(const GripperCollisionVolume& gripper,
                                                       const Eigen::Isometry3d& X_CG, double width,
-                                                      const CollisionCheckOptions& options,
-                                                      const char* phase) const {
+                                                      const CollisionCheckOptions& options) const {
   const GripperModel& model = gripper.gripper();
   const double open_width = model.ApproachWidth(width, options.pregrasp_clearance);
   const int needed = std::max(1, options.min_points);
   const double m = options.approach_margin;
-  std::vector<Eigen::Vector3d> shifts = {Eigen::Vector3d::Zero()};
-  if (m > 0.0) {
-    for (const Eigen::Vector3d& d : {Eigen::Vector3d(m, 0, 0), Eigen::Vector3d(-m, 0, 0),
-                                     Eigen::Vector3d(0, m, 0), Eigen::Vector3d(0, -m, 0)}) {
-      shifts.push_back(d);
-    }
-  }
+  const std::vector<Eigen::Vector3d> shifts =
+      m > 0.0 ? std::vector<Eigen::Vector3d>{{m, 0, 0}, {-m, 0, 0}, {0, m, 0}, {0, -m, 0}}
+              : std::vector<Eigen::Vector3d>{Eigen::Vector3d::Zero()};
   for (const GripperCollisionVolume::Part& part : gripper.parts()) {
     const double dy_open =
         part.finger >= 0 ? model.FingerOffset(part.finger, open_width).translation().y() : 0.0;
@@ -167,7 +162,7 @@ CollisionVerdict SceneCollisionChecker::CheckApproach(const GripperCollisionVolu
     for (const Eigen::Vector3d& d : shifts) {
       if (ApproachHits(part, X_CG * Eigen::Translation3d(d), dy_open, options.approach_distance,
                        needed, &point)) {
-        return {false, part.name, phase, point};
+        return {false, part.name, "approach", point};
       }
     }
   }

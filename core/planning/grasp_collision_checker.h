@@ -81,12 +81,12 @@ class SceneCollisionChecker {
                          double width, const CollisionCheckOptions& options = {}) const;
 
   /// The approach alone (as Check's "approach" phase: swept back along −z_G with the fingers
-  /// opened from `width`), the verdict's phase named `phase`. For obstacles that only block the
-  /// way in, such as the space hidden behind seen surfaces (SampleHiddenSpace).
+  /// opened from `width`), with the gripper shifted by options.approach_margin either way along
+  /// x_G and y_G. The unshifted sweep, which Check has done, is not repeated unless the margin is
+  /// 0. The verdict's phase is "approach".
   CollisionVerdict CheckApproach(const GripperCollisionVolume& gripper,
                                  const Eigen::Isometry3d& X_CG, double width,
-                                 const CollisionCheckOptions& options = {},
-                                 const char* phase = "approach") const;
+                                 const CollisionCheckOptions& options = {}) const;
 
   int size() const { return static_cast<int>(points_.cols()); }
 

@@ -87,7 +87,7 @@ TEST(GraspCollisionCheckerTest, ApproachMarginFindsANeighbourJustBehindTheOpenFi
   const SceneCollisionChecker checker(points_C);
   auto approach = [&](double margin) {
     return checker.CheckApproach(Volume(), kX_CG, 0.020,
-                                 {.min_points = 1, .approach_margin = margin}, "margin");
+                                 {.min_points = 1, .approach_margin = margin});
   };
 
   EXPECT_TRUE(checker.Check(Volume(), kX_CG, 0.020, {.min_points = 1}).collision_free);
@@ -96,7 +96,7 @@ TEST(GraspCollisionCheckerTest, ApproachMarginFindsANeighbourJustBehindTheOpenFi
   const CollisionVerdict tight = approach(0.003);
   EXPECT_FALSE(tight.collision_free);
   EXPECT_EQ(tight.part, "finger:right");
-  EXPECT_EQ(tight.phase, "margin");
+  EXPECT_EQ(tight.phase, "approach");
 }
 
 TEST(GraspCollisionCheckerTest, ASingleOutlierInThePalmDoesNotVetoButThreePointsDo) {
