@@ -5,7 +5,10 @@
 # the top-ranked one does) and the totals the issue asks for: parts with >= 10 collision-free
 # grasps, share of grasps that pass; then in how many parts the top-ranked grasp passes.
 # Each part is planned and evaluated with the shipped gripper made for it (the library's
-# "gripper", one of grippers/*); GRIPPER=PATH uses one gripper for all.
+# "gripper", one of grippers/*); GRIPPER=PATH uses one gripper for all. Each part is dropped
+# into the bin by the simulator with seed SCENE_SEED (default 11, the scenes every figure in
+# docs/planner.md was measured on); another SCENE_SEED places the parts differently, to see how
+# far the figures hold beyond those placements. A scene folder made with another seed is made anew.
 set -euo pipefail
 build="${1:-build}"
 out="${2:-/tmp/fitgrasp-single}"
@@ -18,13 +21,18 @@ eval="$build/tools/fitgrasp-eval"
 mkdir -p "$out"
 # PARTS="id1 id2 ..." restricts the run to those library parts.
 root="$(cd "$(dirname "$0")/.." && pwd)"
+scene_seed="${SCENE_SEED:-11}"
 library="$("$sim" --list-objects --json)"
 ids="${PARTS:-$(python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))' <<< "$library")}"
 total_parts=0; parts_ok=0; total_grasps=0; total_pass=0; with_grasps=0; top_total=0
 printf '%-28s %-9s %7s %7s %5s %9s\n' part gripper planned passed top1 plan_ms
 for id in $ids; do
   dir="$out/$id"
-  [ -f "$dir/scene.json" ] || "$sim" --out "$dir" --ids "$id" --objects 1 --seed 11 --quiet
+  if [ ! -f "$dir/scene.json" ] || [ "$(cat "$dir/scene_seed" 2>/dev/null || echo 11)" != "$scene_seed" ]; then
+    rm -rf "$dir"
+    "$sim" --out "$dir" --ids "$id" --objects 1 --seed "$scene_seed" --quiet
+    echo "$scene_seed" > "$dir/scene_seed"
+  fi
   gripper="${GRIPPER:-$root/grippers/$(python3 -c 'import json,sys; print(next(o["gripper"] for o in map(json.loads, sys.stdin) if o["id"] == sys.argv[1]))' "$id" <<< "$library")}"
   "$plan" plan --scene "$dir" --gripper "$gripper" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
   planned=$(grep -c '"position"' "$dir/grasps.jsonl" || true)
