@@ -430,8 +430,11 @@ std::vector<Entry> BuildCatalogue() {
   const std::set<std::string> grooved_categories = {"shaft", "stepped_shaft", "pin", "bolt"};
   const std::set<std::string> pin_ids = {"dowel_pin_d12_l45", "clevis_pin_d14_l55",
                                          "carriage_bolt_m12_l60"};
+  // The 20 mm square tube too, though it lies on a side 20 mm tall: over scene seeds 11-13 and
+  // plan seeds 1-3 the plate pads gave it 90 grasps with 85 passing, the flat pads 85 with 72.
   const std::set<std::string> plate_ids = {"flat_bar_60x20x6", "link_plate_70x22x8",
-                                           "flange_nut_m12", "hex_standoff_af17_l30"};
+                                           "flange_nut_m12", "hex_standoff_af17_l30",
+                                           "square_tube_20_l80"};
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
   // The O-ring is held from inside too, its inner equator 3 mm above the floor: flat pads, the
   // grooves and the plate pads gave it no grasp, the blades 10 of 10 passing (plan seeds 1-3).
@@ -439,9 +442,12 @@ std::vector<Entry> BuildCatalogue() {
                                           "round_spacer_d20_l25", "o_ring_28x6"};
   // Profiles and the angle bracket stand on an edge or a leg: their 4-5 mm walls are held across
   // their thickness by the thin-pad stroke (2-22 mm). (The Z-bracket gave 3 passing grasps with
-  // flat pads and none with thin ones.)
+  // flat pads and none with thin ones.) The 16 mm square bar is held by the thin pads too: over
+  // scene seeds 11-13 and plan seeds 1-3 they gave it 86 grasps with 85 passing (10 a plan but
+  // 8 on two near a wall), the flat pads 90 with 72.
   const std::set<std::string> thin_ids = {"l_profile_40x30x5_w24", "u_channel_40x25x4_w22",
-                                          "t_profile_30x30x5_w20", "angle_bracket_40x40x5_w20"};
+                                          "t_profile_30x30x5_w20", "angle_bracket_40x40x5_w20",
+                                          "square_bar_16_l90"};
   for (Entry& entry : entries) {
     entry.info.grasp.p_OF *= kMm;
     entry.info.grasp.width *= kMm;

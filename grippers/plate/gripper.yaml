@@ -1,5 +1,6 @@
 # fitgrasp plate gripper: grippers/flat_pad's plane pads cut low, for plates and bars lying flat
-# (6-10 mm thick), whose sides a 14 mm pad lifted clear of the floor barely touches.
+# (6-10 mm thick), whose sides a 14 mm pad lifted clear of the floor barely touches; also for
+# the 20 mm square tube lying on a side.
 # Format: docs/gripper-format.md.
 # Meshes: `make_default_gripper --design plate grippers/plate` (tools/make_default_gripper.cc).
 #

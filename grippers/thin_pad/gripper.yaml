@@ -1,6 +1,6 @@
 # fitgrasp thin-pad gripper: plane pads on narrow fingers mounted 8 mm closer than flat_pad's, so
 # a 20 mm stroke spans 2-22 mm: for the thin walls of profiles and brackets (4-5 mm legs), held
-# across their thickness. Format: docs/gripper-format.md.
+# across their thickness, and the 16 mm square bar. Format: docs/gripper-format.md.
 # Meshes: `make_default_gripper --design thin`, drawn at width 20 mm.
 #
 # Each pad is a 10 mm (x) by 14 mm (z) plane at |y| = width / 2, running from the fingertip up;
