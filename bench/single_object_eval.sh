@@ -8,7 +8,8 @@
 # "gripper", one of grippers/*); GRIPPER=PATH uses one gripper for all. Each part is dropped
 # into the bin by the simulator with seed SCENE_SEED (default 11, the scenes every figure in
 # docs/planner.md was measured on); another SCENE_SEED places the parts differently, to see how
-# far the figures hold beyond those placements. A scene folder made with another seed is made anew.
+# far the figures hold beyond those placements. A scene folder whose scene.json names another
+# seed is made anew.
 set -euo pipefail
 build="${1:-build}"
 out="${2:-/tmp/fitgrasp-single}"
@@ -28,10 +29,10 @@ total_parts=0; parts_ok=0; total_grasps=0; total_pass=0; with_grasps=0; top_tota
 printf '%-28s %-9s %7s %7s %5s %9s\n' part gripper planned passed top1 plan_ms
 for id in $ids; do
   dir="$out/$id"
-  if [ ! -f "$dir/scene.json" ] || [ "$(cat "$dir/scene_seed" 2>/dev/null || echo 11)" != "$scene_seed" ]; then
+  made_with="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$dir/scene.json" 2>/dev/null || true)"
+  if [ "$made_with" != "$scene_seed" ]; then
     rm -rf "$dir"
     "$sim" --out "$dir" --ids "$id" --objects 1 --seed "$scene_seed" --quiet
-    echo "$scene_seed" > "$dir/scene_seed"
   fi
   gripper="${GRIPPER:-$root/grippers/$(python3 -c 'import json,sys; print(next(o["gripper"] for o in map(json.loads, sys.stdin) if o["id"] == sys.argv[1]))' "$id" <<< "$library")}"
   "$plan" plan --scene "$dir" --gripper "$gripper" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
