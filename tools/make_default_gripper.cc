@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
 #include <Eigen/Core>
 
 #include "core/geometry/mesh_io.h"
@@ -217,26 +218,32 @@ int WriteBlade(const std::filesystem::path& dir, const std::string& side, const 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string design = argc == 4 && std::string(argv[1]) == "--design" ? argv[2] : "";
+  CLI::App app{"Write the finger meshes of a shipped gripper design into OUT_DIR"};
+  std::string design = "groove";
+  std::string out;
+  app.add_option("--design", design,
+                 "groove (grippers/default), pin, flat (flat_pad), plate, thin (thin_pad) or bore")
+      ->check(CLI::IsMember({"groove", "pin", "flat", "plate", "thin", "bore"}))
+      ->capture_default_str();
+  app.add_option("OUT_DIR", out, "Folder the four finger STL files are written to")->required();
+  CLI11_PARSE(app, argc, argv);
   const bool plate = design == "plate";
   const bool thin = design == "thin";
   const bool flat = design == "flat" || plate || thin;
-  const bool bore = design == "bore";
-  const bool pin = design == "pin";
-  const bool groove = argc == 2 || design == "groove";
-  if (!flat && !groove && !bore && !pin) {
-    std::fprintf(stderr, "usage: %s [--design groove|pin|flat|plate|thin|bore] OUT_DIR\n", argv[0]);
-    return 2;
+  const std::filesystem::path dir(out);
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) {
+    std::fprintf(stderr, "cannot create %s: %s\n", out.c_str(), error.message().c_str());
+    return 1;
   }
-  const std::filesystem::path dir(argv[argc - 1]);
-  std::filesystem::create_directories(dir);
-  if (bore) {
+  if (design == "bore") {
     const BladeGeometry positive = PositiveBlade();
     const BladeGeometry negative{MirrorY(positive.band), MirrorY(positive.upper),
                                  MirrorY(positive.arc)};
     return WriteBlade(dir, "negative", negative) | WriteBlade(dir, "positive", positive);
   }
-  const GrooveDesign& design_groove = pin ? kPinGroove : kDefaultGroove;
+  const GrooveDesign& design_groove = design == "pin" ? kPinGroove : kDefaultGroove;
   const PadDesign& pad = plate ? kPlatePad : thin ? kThinPad : kFlatPad;
   const FingerGeometry positive = flat ? PositiveFlatFinger(pad) : PositiveFinger(design_groove);
   const double half_width = flat ? pad.half_width : design_groove.pad_half_width;
