@@ -446,9 +446,20 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   if (control.deadline) deadline = std::min(deadline, *control.deadline);
   auto cancelled = [&] { return control.cancel != nullptr && control.cancel->load(); };
 
-  FITGRASP_ASSIGN_OR_RETURN(
-      const PlanningScene scene,
-      PlanningScene::Build(request.cloud, request.roi_C, request.bin, o.scene, pool_));
+  absl::StatusOr<PlanningScene> built =
+      PlanningScene::Build(request.cloud, request.roi_C, request.bin, o.scene, pool_);
+  if (absl::IsNotFound(built.status())) {
+    // An empty bin: zero grasps and the reason, so a cell can tell "refill" from a failure.
+    PlanResult empty;
+    empty.explorer = explorer != nullptr ? explorer->name() : "baseline";
+    empty.stop_reason = "empty_bin";
+    empty.input_points = request.cloud.size();
+    empty.no_grasp_reason = std::string(built.status().message());
+    empty.total_ms = Ms(control.start, Clock::now());
+    return empty;
+  }
+  if (!built.ok()) return built.status();
+  const PlanningScene scene = *std::move(built);
   if (cancelled()) return absl::CancelledError("plan cancelled while preparing the scene");
   if (o.approach_from_support) {
     if (request.bin) {

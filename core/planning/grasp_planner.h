@@ -172,7 +172,9 @@ struct PlanControl {
 /// What a plan did and why it stopped.
 struct PlanResult {
   std::vector<GraspCandidate> grasps;  ///< Best first (rank 0 = best).
-  std::string stop_reason;             ///< "max_grasps", "isf_budget", "time_budget", ...
+  /// "max_grasps", "isf_budget", "time_budget", "deadline", "cancelled", "explorer_exhausted" or
+  /// "empty_bin" (a bin model and nothing above its floor: no ISF run, `no_grasp_reason` says so).
+  std::string stop_reason;
   std::string explorer;
   int isf_runs = 0;
   std::map<std::string, int>

@@ -30,6 +30,10 @@ bool InsideBin(const BinModel& bin, const Eigen::Isometry3d& X_BC, double wall_m
 // Below the floor by this much still counts as the floor (noise), metres.
 constexpr double kFloorDepthTolerance = 0.005;
 
+// Floor points that make a region without anything above the floor an empty bin, not a region
+// of interest that misses the cloud.
+constexpr int kMinFloorPoints = 100;
+
 // Floor noise σ̂ = 1.4826 · MAD of the signed distances of the points within
 // kFloorDepthTolerance of the plane (parts touching the floor are few of them); 0 when fewer
 // than 100 are. `plane` is oriented toward the sensor; `behind` counts the points farther below.
@@ -138,6 +142,26 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
     inside.push_back(i);
   }
   PointCloud region = SelectPoints(cloud, inside);
+  if (region.size() < 10 && bin) {
+    // Nothing above the floor, but the floor itself in view: the bin is empty (or holds only
+    // parts flatter than the floor margin). An operating state, not a bad request.
+    int floor_points = 0;
+    for (int i = 0; i < cloud.size(); ++i) {
+      const Eigen::Vector3d p = cloud.points.col(i);
+      if ((!roi_C || roi_C->Contains(p)) &&
+          InsideBin(*bin, X_BC, options.bin_wall_margin, -kFloorDepthTolerance,
+                    options.bin_height_margin, p)) {
+        ++floor_points;
+      }
+    }
+    if (floor_points - region.size() >= kMinFloorPoints) {
+      return absl::NotFoundError(absl::StrFormat(
+          "nothing to grasp above the bin floor: %d points inside the bin%s lie on its floor "
+          "(within %.0f mm), %d above it (of %d in the cloud)",
+          floor_points - region.size(), roi_C ? " and the region of interest" : "",
+          options.bin_wall_margin * 1e3, region.size(), cloud.size()));
+    }
+  }
   if (region.size() < 10) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "the region of interest%s holds %d points of the %d-point cloud; at least 10 are needed",

@@ -85,7 +85,9 @@ class PlanningScene {
   /// Validates the cloud (finite, sane extents: millimetre clouds are refused with a hint),
   /// thins it, estimates normals if missing (oriented toward the sensor origin, default the frame
   /// origin), crops the region, indexes everything. Errors: kInvalidArgument naming the problem
-  /// (empty cloud, NaN, bad ROI, ROI with no point, bad bin). With `pool` (not owned; the
+  /// (empty cloud, NaN, bad ROI, ROI with no point, bad bin); kNotFound when, with a bin model,
+  /// the region holds nothing above the bin floor while the floor is in view (an empty bin; the
+  /// planner answers it with zero grasps, stop reason "empty_bin"). With `pool` (not owned; the
   /// caller must not be one of its workers) the ISF pyramid and the collision grid are built at
   /// the same time.
   static absl::StatusOr<PlanningScene> Build(const PointCloud& cloud_C,

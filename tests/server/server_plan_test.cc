@@ -103,6 +103,22 @@ TEST_F(ServerPlanTest, StreamsGraspsThroughTheClient) {
   }
 }
 
+TEST_F(ServerPlanTest, AnEmptyBinIsZeroGraspsAndItsReasonNotAnError) {
+  // The cell's last pick: the bin floor in view, nothing on it.
+  ServicePlanRequest request = ShaftRequest();
+  request.cloud = testing::TableOnly();
+  request.bin = testing::BinOnTable();
+  int streamed = 0;
+
+  const auto reply = client_->PlanGrasps(request, [&](const GraspCandidate&) { ++streamed; });
+
+  ASSERT_THAT(reply, IsOk());
+  EXPECT_EQ(streamed, 0);
+  EXPECT_TRUE(reply->result.grasps.empty());
+  EXPECT_EQ(reply->result.stop_reason, "empty_bin");
+  EXPECT_THAT(reply->result.no_grasp_reason, HasSubstr("nothing to grasp above the bin floor"));
+}
+
 TEST_F(ServerPlanTest, StreamedOrderMatchesTheInProcessPlanner) {
   const ServicePlanRequest request = ShaftRequest(11);
   PlanRequest local;

@@ -126,6 +126,13 @@ PointCloud TableOnly(double table_z, double spacing) {
   return cloud;
 }
 
+BinModel BinOnTable(double table_z) {
+  BinModel bin;
+  bin.inner_size = {0.25, 0.25};
+  bin.X_CB = Pose({0.0, 0.0, table_z}, {M_PI, 0, 0});
+  return bin;
+}
+
 PointCloud ShaftOnTable(double radius, double table_z, double spacing) {
   const PointCloud table = TableOnly(table_z, spacing);
   const Eigen::Isometry3d X_CO = Pose({0.0, 0.0, table_z - radius}, {0, 0, 0});

@@ -11,6 +11,7 @@
 #include "core/geometry/point_cloud.h"
 #include "core/geometry/triangle_mesh.h"
 #include "core/gripper/gripper_model.h"
+#include "core/planning/bin_model.h"
 
 namespace fitgrasp::testing {
 
@@ -50,6 +51,10 @@ PointCloud ShaftOnTable(double radius = 0.010, double table_z = 0.5, double spac
 
 /// Only the table of ShaftOnTable: nothing a 10-30 mm jaw can grasp.
 PointCloud TableOnly(double table_z = 0.5, double spacing = 0.001);
+
+/// A 0.25 m square bin whose floor is that table (+z_B toward the camera): with TableOnly, an
+/// empty bin.
+BinModel BinOnTable(double table_z = 0.5);
 
 /// Rigid transform from a translation and a rotation vector (axis·angle, rad).
 Eigen::Isometry3d Pose(const Eigen::Vector3d& translation, const Eigen::Vector3d& rotation_vector);

@@ -468,6 +468,32 @@ TEST(GraspPlannerTest, ATableAloneGivesNoGraspAndSaysWhy) {
   EXPECT_THAT(result->no_grasp_reason, ::testing::HasSubstr("no grasp found in 40 ISF runs"));
 }
 
+TEST(GraspPlannerTest, AnEmptyBinGivesNoGraspAndSaysSo) {
+  // The table as the floor of a 0.25 m bin, nothing on it: the end of a batch, not a bad request.
+  const GraspPlanner planner;
+  PlanRequest request = ShaftRequest();
+  request.cloud = testing::TableOnly();
+  request.bin = testing::BinOnTable();
+  PlanRequest roi_off_the_bin = request;
+  roi_off_the_bin.roi_C = AlignedBox{{1.0, 1.0, 0.4}, {1.1, 1.1, 0.6}};
+  int called = 0;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request,
+                                   [&](const GraspCandidate&) { ++called; });
+  const auto off = planner.Plan(DefaultGripper(), DefaultVolume(), roi_off_the_bin);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_TRUE(result->grasps.empty());
+  EXPECT_EQ(called, 0);
+  EXPECT_EQ(result->stop_reason, "empty_bin");
+  EXPECT_EQ(result->isf_runs, 0);
+  EXPECT_THAT(result->no_grasp_reason, ::testing::HasSubstr("nothing to grasp"));
+  EXPECT_THAT(result->no_grasp_reason, ::testing::HasSubstr("lie on its floor"));
+  // A region of interest that misses the cloud is still the caller's mistake.
+  EXPECT_EQ(off.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(off.status().message()), ::testing::HasSubstr("region of interest"));
+}
+
 TEST(GraspPlannerTest, APartThinnerThanTheStrokeIsNamedAsTheReason) {
   // A 6 mm plate, 0.5 m in front of the camera, against the 10-30 mm jaw: many seeds never find
   // a surface, but the fits that converge stop at the width limit, and that is what the user
