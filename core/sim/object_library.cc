@@ -423,7 +423,9 @@ std::vector<Entry> BuildCatalogue() {
   // of 10 grasps: flat pads.)
   // The 12-14 mm pins and the M12 carriage bolt's shank sit in the pin gripper's 7 mm-radius
   // grooves (the 20 mm grooves held them on a strip; the carriage bolt 7, 8, 8 grasps there
-  // against 10, 10, 10 in the pin grooves, plan seeds 1-3, 22 of 30 passing). The M12 hex bolt
+  // against 10, 10, 10 in the pin grooves, plan seeds 1-3, 22 of 30 passing; 17 of 30 since the
+  // pin grooves keep three floor-noise sigmas above the floor, 29 and 30 on scene seeds 12 and 13,
+  // docs/planner.md). The M12 hex bolt
   // stays in the 20 mm grooves: 13 of 13 passing there, 15 of 21 in the pin grooves. Plates,
   // bars and short hexagons lying flat are held by the plate gripper's 5 mm pads, low enough to
   // keep contact above the floor.
