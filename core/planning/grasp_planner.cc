@@ -451,7 +451,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   if (absl::IsNotFound(built.status())) {
     // An empty bin: zero grasps and the reason, so a cell can tell "refill" from a failure.
     PlanResult empty;
-    empty.explorer = explorer != nullptr ? explorer->name() : "baseline";
+    empty.explorer = explorer != nullptr ? explorer->name() : BaselineExplorer().name();
     empty.stop_reason = "empty_bin";
     empty.input_points = request.cloud.size();
     empty.no_grasp_reason = std::string(built.status().message());
