@@ -5,7 +5,9 @@
 # the top-ranked one does) and the totals the issue asks for: parts with >= 10 collision-free
 # grasps, share of grasps that pass; then in how many parts the top-ranked grasp passes.
 # Each part is planned and evaluated with the shipped gripper made for it (the library's
-# "gripper", one of grippers/*); GRIPPER=PATH uses one gripper for all. Each part is dropped
+# "gripper", one of grippers/*); GRIPPER=PATH uses one gripper for all, and TOOLSET=1 plans
+# every part with all six shipped grippers as one tool set (`--gripper a,b,...`: each plans, one
+# ranked list; fitgrasp-eval judges each grasp with the gripper its line names). Each part is dropped
 # into the bin by the simulator with seed SCENE_SEED (default 11, the scenes every figure in
 # docs/planner.md was measured on); another SCENE_SEED places the parts differently, to see how
 # far the figures hold beyond those placements. A scene folder whose scene.json names another
@@ -34,7 +36,11 @@ for id in $ids; do
     rm -rf "$dir"
     "$sim" --out "$dir" --ids "$id" --objects 1 --seed "$scene_seed" --quiet
   fi
-  gripper="${GRIPPER:-$root/grippers/$(python3 -c 'import json,sys; print(next(o["gripper"] for o in map(json.loads, sys.stdin) if o["id"] == sys.argv[1]))' "$id" <<< "$library")}"
+  if [ -n "${TOOLSET:-}" ]; then
+    gripper=default,flat_pad,thin_pad,bore,pin,plate
+  else
+    gripper="${GRIPPER:-$root/grippers/$(python3 -c 'import json,sys; print(next(o["gripper"] for o in map(json.loads, sys.stdin) if o["id"] == sys.argv[1]))' "$id" <<< "$library")}"
+  fi
   "$plan" plan --scene "$dir" --gripper "$gripper" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
   planned=$(grep -c '"position"' "$dir/grasps.jsonl" || true)
   ms=$(tail -1 "$dir/grasps.jsonl" | python3 -c 'import json,sys; print(int(json.load(sys.stdin)["summary"]["plan_ms"]))')
@@ -50,7 +56,7 @@ print(sum(ok), "yes" if ok and ok[0] else "no")')
     with_grasps=$((with_grasps+1))
     [ "$top" = yes ] && top_total=$((top_total+1))
   fi
-  printf '%-28s %-9s %7d %7d %5s %9d\n' "$id" "$(basename "$gripper")" "$planned" "$passed" "$top" "$ms"
+  printf '%-28s %-9s %7d %7d %5s %9d\n' "$id" "$([ -n "${TOOLSET:-}" ] && echo tool_set || basename "$gripper")" "$planned" "$passed" "$top" "$ms"
   total_parts=$((total_parts+1)); total_grasps=$((total_grasps+planned)); total_pass=$((total_pass+passed))
   [ "$planned" -ge 10 ] && parts_ok=$((parts_ok+1))
 done

@@ -1,11 +1,13 @@
 // fitgrasp: the command-line front end.
 //
-//   fitgrasp plan --cloud FILE.{pcd,ply} [--gripper FILE.yaml] [--explorer baseline]
+//   fitgrasp plan --cloud FILE.{pcd,ply} [--gripper FILE.yaml[,...]] [--explorer baseline]
 //                 [--max-grasps N] [--roi xmin,ymin,zmin,xmax,ymax,zmax] [--seed S] [--json]
 //   fitgrasp fit  [--mesh FILE | --cloud FILE] [--gripper FILE] [--seeds N] [--seed S] [--json]
 //
 // `plan` runs baseline-ISF on a scene cloud and prints the collision-free grasps best first
-// (DESIGN.md §5); `fit` runs ISF of a gripper on one object from N seeds and prints every fit.
+// (DESIGN.md §5); with several grippers (a tool set) it plans with each and ranks their grasps
+// in one list, each naming its gripper. `fit` runs ISF of a gripper on one object from N seeds
+// and prints every fit.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +34,7 @@
 #include "core/gripper/gripper_yaml.h"
 #include "core/planning/grasp_planner.h"
 #include "core/planning/planner_overrides.h"
+#include "core/planning/tool_set_planner.h"
 #include "core/render/grasp_render.h"
 #include "core/sim/scene_description.h"
 
@@ -163,7 +166,7 @@ int RunFit(const FitArgs& args) {
 struct PlanArgs {
   std::string scene;
   std::string cloud;
-  std::string gripper;
+  std::vector<std::string> grippers;  // One, or a tool set planned together.
   std::string explorer = "baseline";
   std::string roi;
   std::string bin;
@@ -199,10 +202,11 @@ absl::StatusOr<std::vector<double>> ParseNumbers(const std::string& text, size_t
   return values;
 }
 
-nlohmann::json GraspJson(const GraspCandidate& g) {
+nlohmann::json GraspJson(const GraspCandidate& g, const std::string& gripper) {
   const Eigen::Quaterniond q(g.X_CG.linear());
   const Eigen::Vector3d p = g.X_CG.translation();
   return {{"rank", g.rank},
+          {"gripper", gripper},
           {"position", {p.x(), p.y(), p.z()}},
           {"quaternion_wxyz", {q.w(), q.x(), q.y(), q.z()}},
           {"width", g.width},
@@ -223,10 +227,11 @@ nlohmann::json GraspJson(const GraspCandidate& g) {
 }
 
 // One ISF run for `plan --trace`: where it started, what it fitted and what became of it.
-nlohmann::json SeedOutcomeJson(const SeedOutcome& o) {
+nlohmann::json SeedOutcomeJson(const SeedOutcome& o, const std::string& gripper) {
   const Eigen::Quaterniond q0(o.seed.X_CG.linear());
   const Eigen::Vector3d p0 = o.seed.X_CG.translation();
-  nlohmann::json j = {{"seed_index", o.seed.index},
+  nlohmann::json j = {{"gripper", gripper},
+                      {"seed_index", o.seed.index},
                       {"region", o.seed.region},
                       {"start",
                        {{"position", {p0.x(), p0.y(), p0.z()}},
@@ -280,15 +285,75 @@ absl::StatusOr<PlanResult> PlanOnServer(const PlanArgs& args, const std::string&
   return std::move(reply->result);
 }
 
+// The planner options for `gripper`: its YAML's planner defaults, then the command line's.
+absl::StatusOr<PlannerOptions> OptionsFor(const GripperModel& gripper, const PlanArgs& args) {
+  PlannerOptions options;
+  if (absl::Status s = ApplyGripperPlannerDefaults(gripper.spec(), &options); !s.ok()) return s;
+  options.max_grasps = args.max_grasps;
+  options.max_isf_runs = args.max_isf_runs;
+  options.time_budget_s = args.time_budget_s;
+  for (const std::string& assignment : args.overrides) {
+    if (absl::Status s = ApplyPlannerOverride(assignment, &options); !s.ok()) return s;
+  }
+  return options;
+}
+
+// A tool set's plan as one PlanResult for printing: the merged grasps, the tools' counts added.
+PlanResult Combined(const ToolSetPlanResult& set) {
+  PlanResult r;
+  r.grasps = set.grasps;
+  r.stop_reason = set.stop_reason;
+  r.isf_runs = set.isf_runs;
+  r.first_grasp_ms = set.first_grasp_ms;
+  r.total_ms = set.total_ms;
+  r.no_grasp_reason = set.no_grasp_reason;
+  for (const PlanResult& t : set.per_tool) {
+    r.explorer = t.explorer;
+    for (const auto& [reason, n] : t.rejections) r.rejections[reason] += n;
+    r.duplicates += t.duplicates;
+    r.skipped_seeds += t.skipped_seeds;
+    r.input_points = t.input_points;
+    r.scene_points = std::max(r.scene_points, t.scene_points);
+    r.prepare_ms += t.prepare_ms;
+  }
+  for (const GraspCandidate& g : r.grasps) {
+    if (g.family_tilt != 0.0 || g.family_slide != 0.0) ++r.tilted_grasps;
+  }
+  return r;
+}
+
 int RunPlan(const PlanArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto gripper = LoadGripperByNameOrPath(args.gripper);
-  if (!gripper.ok()) return Fail(gripper.status());
-  auto volume = GripperCollisionVolume::Create(*gripper);
-  if (!volume.ok()) return Fail(volume.status());
+  std::vector<GripperModel> grippers;
+  std::vector<GripperCollisionVolume> volumes;
+  for (const std::string& name : args.grippers) {
+    auto gripper = LoadGripperByNameOrPath(name);
+    if (!gripper.ok()) return Fail(gripper.status());
+    for (const GripperModel& other : grippers) {
+      if (other.name() == gripper->name()) {
+        return Fail(absl::InvalidArgumentError(absl::StrCat(
+            "--gripper '", name, "': a gripper named '", other.name(), "' is already in the set")));
+      }
+    }
+    grippers.push_back(*std::move(gripper));
+  }
+  if (grippers.empty()) return Fail(absl::InvalidArgumentError("--gripper names no gripper"));
+  for (const GripperModel& gripper : grippers) {  // Built where the models now stay.
+    auto volume = GripperCollisionVolume::Create(gripper);
+    if (!volume.ok()) return Fail(volume.status());
+    volumes.push_back(*std::move(volume));
+  }
+  const bool tool_set = grippers.size() > 1;
+  std::vector<const GripperModel*> models;
+  for (const GripperModel& g : grippers) models.push_back(&g);
+  const GripperModel* gripper = models.front();
   if (args.explorer != "baseline") {
     return Fail(absl::InvalidArgumentError(
         absl::StrCat("unknown explorer '", args.explorer, "' (this build has: baseline)")));
+  }
+  if (tool_set && !args.server.empty()) {
+    return Fail(absl::InvalidArgumentError(
+        "several --gripper (a tool set) plan in-process; --server takes one gripper"));
   }
   PlanRequest request;
   std::string cloud_path = args.cloud;
@@ -324,16 +389,14 @@ int RunPlan(const PlanArgs& args) {
     return Fail(
         absl::InvalidArgumentError("--trace plans in-process; it cannot be used with --server"));
   }
-  // The gripper file's planner defaults first: the command line wins over them.
-  if (absl::Status s = ApplyGripperPlannerDefaults(gripper->spec(), &request.options); !s.ok())
-    return Fail(s);
-  request.options.max_grasps = args.max_grasps;
-  request.options.max_isf_runs = args.max_isf_runs;
-  request.options.time_budget_s = args.time_budget_s;
-  for (const std::string& assignment : args.overrides) {
-    if (absl::Status s = ApplyPlannerOverride(assignment, &request.options); !s.ok())
-      return Fail(s);
+  // Each gripper file's planner defaults first: the command line wins over them.
+  std::vector<Tool> tools;
+  for (size_t t = 0; t < grippers.size(); ++t) {
+    auto options = OptionsFor(grippers[t], args);
+    if (!options.ok()) return Fail(options.status());
+    tools.push_back({.gripper = &grippers[t], .collision = &volumes[t], .options = *options});
   }
+  request.options = tools.front().options;
   if (!args.roi.empty()) {
     auto v = ParseNumbers(args.roi, 6, "--roi");
     if (!v.ok()) return Fail(v.status());
@@ -344,25 +407,46 @@ int RunPlan(const PlanArgs& args) {
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   ThreadPool pool(threads);
   const GraspPlanner planner(&pool);
+  std::string names;
+  for (const GripperModel& g : grippers)
+    absl::StrAppend(&names, names.empty() ? "" : ", ", g.name());
   if (!args.quiet) {
-    std::fprintf(stderr, "fitgrasp: planning on %s (%d points%s) with gripper '%s', %d threads\n",
+    std::fprintf(stderr, "fitgrasp: planning on %s (%d points%s) with %s '%s', %d threads\n",
                  cloud_path.c_str(), request.cloud.size(), request.bin ? ", bin model" : "",
-                 gripper->name().c_str(), threads);
+                 tool_set ? "the tool set" : "gripper", names.c_str(), threads);
   }
   int streamed = 0;
   const GraspCallback on_grasp = [&](const GraspCandidate& g) {
     ++streamed;
     if (!args.quiet) {
-      std::fprintf(stderr, "fitgrasp: grasp %d found after %.1f ms (width %.1f mm, fit %.3f mm)\n",
-                   streamed, g.found_after_s * 1e3, g.width * 1e3, g.point_to_plane_rms * 1e3);
+      std::fprintf(stderr,
+                   "fitgrasp: grasp %d found after %.1f ms (%s%swidth %.1f mm, fit %.3f mm)\n",
+                   streamed, g.found_after_s * 1e3, tool_set ? models[g.tool]->name().c_str() : "",
+                   tool_set ? ", " : "", g.width * 1e3, g.point_to_plane_rms * 1e3);
     }
   };
-  const auto result = args.server.empty() ? planner.Plan(*gripper, *volume, request, on_grasp)
-                                          : PlanOnServer(args, gripper->name(), request, on_grasp);
+  std::vector<std::vector<SeedOutcome>> traces;  // Per tool.
+  absl::StatusOr<PlanResult> result;
+  std::optional<ToolSetPlanResult> set;
+  if (tool_set) {
+    auto planned = PlanWithToolSet(planner, tools, request, on_grasp);
+    if (!planned.ok()) return Fail(planned.status());
+    set = *std::move(planned);
+    result = Combined(*set);
+    for (const PlanResult& t : set->per_tool) traces.push_back(t.seed_outcomes);
+  } else {
+    result = args.server.empty() ? planner.Plan(*gripper, volumes.front(), request, on_grasp)
+                                 : PlanOnServer(args, gripper->name(), request, on_grasp);
+    if (result.ok()) traces.push_back(result->seed_outcomes);
+  }
   if (!result.ok()) return Fail(result.status());
   if (!args.trace.empty()) {
     std::ofstream trace(args.trace);
-    for (const SeedOutcome& o : result->seed_outcomes) trace << SeedOutcomeJson(o).dump() << '\n';
+    for (size_t t = 0; t < traces.size(); ++t) {
+      for (const SeedOutcome& o : traces[t]) {
+        trace << SeedOutcomeJson(o, models[t]->name()).dump() << '\n';
+      }
+    }
     if (!trace) {
       return Fail(
           absl::UnavailableError(absl::StrCat("cannot write --trace file '", args.trace, "'")));
@@ -374,7 +458,7 @@ int RunPlan(const PlanArgs& args) {
         absl::StrCat(result->grasps.size(), " grasps, ", result->isf_runs, " ISF runs, ",
                      static_cast<int>(result->total_ms), " ms");
     if (absl::Status s =
-            RenderGrasps(request.cloud, *gripper, result->grasps,
+            RenderGrasps(request.cloud, models, result->grasps,
                          view.value_or(FitView(request.cloud)), args.render, {.title = title});
         !s.ok()) {
       return Fail(s);
@@ -384,7 +468,9 @@ int RunPlan(const PlanArgs& args) {
   const double total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (args.json) {
-    for (const GraspCandidate& g : result->grasps) std::printf("%s\n", GraspJson(g).dump().c_str());
+    for (const GraspCandidate& g : result->grasps) {
+      std::printf("%s\n", GraspJson(g, models[static_cast<size_t>(g.tool)]->name()).dump().c_str());
+    }
     nlohmann::json rejections = nlohmann::json::object();
     for (const auto& [reason, n] : result->rejections) rejections[reason] = n;
     nlohmann::json summary = {{"summary",
@@ -403,6 +489,22 @@ int RunPlan(const PlanArgs& args) {
                                 {"first_grasp_ms", result->first_grasp_ms},
                                 {"plan_ms", result->total_ms},
                                 {"total_ms", total_ms}}}};
+    if (set) {
+      nlohmann::json per_gripper = nlohmann::json::array();
+      for (size_t t = 0; t < set->per_tool.size(); ++t) {
+        const PlanResult& p = set->per_tool[t];
+        per_gripper.push_back({{"gripper", models[t]->name()},
+                               {"grasps", p.grasps.size()},
+                               {"kept", std::count_if(result->grasps.begin(), result->grasps.end(),
+                                                      [t](const GraspCandidate& g) {
+                                                        return g.tool == static_cast<int>(t);
+                                                      })},
+                               {"isf_runs", p.isf_runs},
+                               {"stop_reason", p.stop_reason},
+                               {"plan_ms", p.total_ms}});
+      }
+      summary["summary"]["per_gripper"] = per_gripper;
+    }
     if (const ScenePreparationTimes& t = result->prepare_times; t.total_ms > 0.0) {
       // In-process plans only: the server's summary carries the total.
       summary["summary"]["prepare_breakdown_ms"] = {{"thin", t.thin_ms},
@@ -414,16 +516,27 @@ int RunPlan(const PlanArgs& args) {
     std::printf("%s\n", summary.dump().c_str());
     return 0;
   }
-  std::printf("%-4s %-28s %-30s %8s %9s %8s %7s %8s %8s\n", "rank", "position_m", "quaternion_wxyz",
-              "width_mm", "fit_rms_mm", "coverage", "score", "tilt_deg", "slide_mm");
+  std::printf("%-4s %-28s %-30s %8s %9s %8s %7s %8s %8s%s\n", "rank", "position_m",
+              "quaternion_wxyz", "width_mm", "fit_rms_mm", "coverage", "score", "tilt_deg",
+              "slide_mm", tool_set ? "  gripper" : "");
   for (const GraspCandidate& g : result->grasps) {
     const Eigen::Quaterniond q(g.X_CG.linear());
     const Eigen::Vector3d p = g.X_CG.translation();
     std::printf(
-        "%-4d %8.4f %8.4f %8.4f   %6.3f %6.3f %6.3f %6.3f %8.2f %9.3f %8.2f %7.3f %8.0f %8.0f\n",
+        "%-4d %8.4f %8.4f %8.4f   %6.3f %6.3f %6.3f %6.3f %8.2f %9.3f %8.2f %7.3f %8.0f "
+        "%8.0f%s%s\n",
         g.rank, p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z(), g.width * 1e3,
         g.point_to_plane_rms * 1e3, g.coverage, g.score, g.family_tilt * 180.0 / M_PI,
-        g.family_slide * 1e3);
+        g.family_slide * 1e3, tool_set ? "  " : "",
+        tool_set ? models[static_cast<size_t>(g.tool)]->name().c_str() : "");
+  }
+  if (set) {
+    for (size_t t = 0; t < set->per_tool.size(); ++t) {
+      const PlanResult& p = set->per_tool[t];
+      std::printf("gripper %-10s %2zu grasps, %3d ISF runs, %6.1f ms, stop: %s\n",
+                  models[t]->name().c_str(), p.grasps.size(), p.isf_runs, p.total_ms,
+                  p.stop_reason.c_str());
+    }
   }
   std::printf(
       "%zu grasps (%d family members: tilted, spun or slid; %s explorer, %d ISF runs, %d "
@@ -475,7 +588,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   fit_cmd->add_flag("--json", fit.json, "One JSON object per fit, then a summary object");
   fitgrasp::PlanArgs plan;
-  plan.gripper = fitgrasp::DataPath("grippers/default/gripper.yaml");
+  plan.grippers = {fitgrasp::DataPath("grippers/default/gripper.yaml")};
   CLI::App* plan_cmd = app.add_subcommand("plan", "Plan collision-free grasps on a scene cloud");
   plan_cmd->add_option("--scene", plan.scene,
                        "Simulator scene folder (cloud + bin model); default: the bundled demo");
@@ -483,9 +596,12 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--unit-scale", plan.unit_scale, "Multiply coordinates (0.001 for mm)")
       ->capture_default_str();
   plan_cmd
-      ->add_option("--gripper", plan.gripper,
+      ->add_option("--gripper", plan.grippers,
                    "Gripper YAML, a folder holding gripper.yaml, or a shipped gripper's name "
-                   "(default, flat_pad, thin_pad, bore, pin, plate)")
+                   "(default, flat_pad, thin_pad, bore, pin, plate); several (repeated or "
+                   "comma-separated) are a tool set: each plans, one ranked list names whose "
+                   "grasp is whose")
+      ->delimiter(',')
       ->capture_default_str();
   plan_cmd->add_option("--explorer", plan.explorer, "baseline (k-means + guided sampling)")
       ->capture_default_str();

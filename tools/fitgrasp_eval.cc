@@ -1,12 +1,15 @@
 // fitgrasp-eval: scores planned grasps against simulated scenes' ground truth.
 //
-//   fitgrasp-eval --scene DIR [--scene DIR ...] [--grasps FILE ...] [--gripper FILE|NAME]
+//   fitgrasp-eval --scene DIR [--scene DIR ...] [--grasps FILE ...] [--gripper FILE|NAME[,...]]
 //                 [--json] [--overlay OUT.png] [--friction MU] [--approach-distance M] ...
 //
 // Each scene folder (written by fitgrasp-sim: scene.json, meshes, bin, depth images) is paired
 // with one grasp file in the order given (JSON lines as `fitgrasp plan --json` prints them;
 // "-" reads standard input); without --grasps, DIR/grasps.jsonl. Prints a verdict per grasp and
-// a summary over all scenes, as tables or (--json) one JSON object per line.
+// a summary over all scenes, as tables or (--json) one JSON object per line. A grasp line that
+// names its gripper (`fitgrasp plan` names it; a tool set's lines name several) is evaluated with
+// the --gripper of that name, else with the shipped gripper of that name; a line naming none,
+// with the first --gripper.
 //
 // Exit codes: 0 every grasp was evaluated (whatever the verdicts); 1 an internal failure
 // (qhull, an unwritable overlay); 2 bad input (usage, missing scene or grasp file, malformed
@@ -15,6 +18,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -40,7 +44,7 @@ constexpr int kExitBadInput = 2;
 struct EvalArgs {
   std::vector<std::string> scenes;
   std::vector<std::string> grasps;
-  std::string gripper = "default";
+  std::vector<std::string> grippers = {"default"};
   bool json = false;
   std::string overlay;
   int threads = 1;
@@ -57,9 +61,54 @@ int Fail(const absl::Status& status) {
              : kExitInternal;
 }
 
+// The grippers grasps are evaluated with, each with its evaluator: those of --gripper, then the
+// shipped ones grasp lines name. Entries stay where they are (evaluators point at their model).
+class GripperSet {
+ public:
+  explicit GripperSet(GraspEvaluationOptions options) : options_(options) {}
+
+  absl::Status Add(const std::string& name_or_path) {
+    absl::StatusOr<GripperModel> model = LoadGripperByNameOrPath(name_or_path);
+    if (!model.ok()) return model.status();
+    auto entry = std::make_unique<Entry>(Entry{*std::move(model), std::nullopt});
+    absl::StatusOr<GraspEvaluator> evaluator = GraspEvaluator::Create(entry->model, options_);
+    if (!evaluator.ok()) return evaluator.status();
+    entry->evaluator.emplace(*std::move(evaluator));
+    entries_.push_back(std::move(entry));
+    return absl::OkStatus();
+  }
+
+  // The entry for grasp `g` of `file`: the gripper its line names, else the first.
+  absl::StatusOr<size_t> For(const PlannedGrasp& g, const std::string& file) {
+    if (!g.gripper) return 0;
+    for (size_t i = 0; i < entries_.size(); ++i) {
+      if (entries_[i]->model.name() == *g.gripper) return i;
+    }
+    if (absl::Status added = Add(*g.gripper); !added.ok()) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          file, ":", g.line, ": the grasp names gripper '", *g.gripper,
+          "', which is neither a --gripper nor a shipped gripper (give its YAML with --gripper)"));
+    }
+    return entries_.size() - 1;
+  }
+
+  const GripperModel& model(size_t i) const { return entries_[i]->model; }
+  const GraspEvaluator& evaluator(size_t i) const { return *entries_[i]->evaluator; }
+
+ private:
+  struct Entry {
+    GripperModel model;
+    std::optional<GraspEvaluator> evaluator;
+  };
+  GraspEvaluationOptions options_;
+  std::vector<std::unique_ptr<Entry>> entries_;
+};
+
 // Verdicts of all `grasps` in order, evaluated on `threads` threads (GraspEvaluator::Evaluate is
-// thread-safe). The first error, in grasp order, names the file and line.
-absl::StatusOr<std::vector<GraspVerdict>> EvaluateAll(const GraspEvaluator& evaluator,
+// thread-safe), grasp i with the evaluator of entry `which[i]`. The first error, in grasp order,
+// names the file and line.
+absl::StatusOr<std::vector<GraspVerdict>> EvaluateAll(const GripperSet& grippers,
+                                                      const std::vector<size_t>& which,
                                                       const GroundTruthScene& scene,
                                                       const std::vector<PlannedGrasp>& grasps,
                                                       const std::string& grasp_file, int threads) {
@@ -67,7 +116,7 @@ absl::StatusOr<std::vector<GraspVerdict>> EvaluateAll(const GraspEvaluator& eval
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t i = next++; i < grasps.size(); i = next++) {
-      results[i] = evaluator.Evaluate(scene, grasps[i]);
+      results[i] = grippers.evaluator(which[i]).Evaluate(scene, grasps[i]);
     }
   };
   std::vector<std::thread> pool;
@@ -101,10 +150,11 @@ int Run(EvalArgs args) {
                                            std::to_string(args.scenes.size()) + " scenes and " +
                                            std::to_string(args.grasps.size()) + " grasp files)"));
   }
-  absl::StatusOr<GripperModel> gripper = LoadGripperByNameOrPath(args.gripper);
-  if (!gripper.ok()) return Fail(gripper.status());
-  absl::StatusOr<GraspEvaluator> evaluator = GraspEvaluator::Create(*gripper, args.options);
-  if (!evaluator.ok()) return Fail(evaluator.status());
+  if (args.grippers.empty()) return Fail(absl::InvalidArgumentError("--gripper names no gripper"));
+  GripperSet grippers(args.options);
+  for (const std::string& name : args.grippers) {
+    if (absl::Status added = grippers.Add(name); !added.ok()) return Fail(added);
+  }
   std::vector<SceneEvaluation> evaluations;
   for (size_t s = 0; s < args.scenes.size(); ++s) {
     absl::StatusOr<GroundTruthScene> scene = GroundTruthScene::Load(args.scenes[s]);
@@ -115,8 +165,17 @@ int Run(EvalArgs args) {
     absl::StatusOr<std::vector<PlannedGrasp>> grasps = LoadGraspLines(grasp_file);
     if (!grasps.ok()) return Fail(grasps.status());
     SceneEvaluation e{args.scenes[s], *std::move(grasps), {}};
+    std::vector<size_t> which;
+    std::vector<const GripperModel*> models;
+    for (PlannedGrasp& g : e.grasps) {
+      absl::StatusOr<size_t> i = grippers.For(g, grasp_file);
+      if (!i.ok()) return Fail(i.status());
+      which.push_back(*i);
+      g.gripper = grippers.model(*i).name();  // The verdict names the gripper it was judged with.
+    }
+    for (size_t i : which) models.push_back(&grippers.model(i));  // After every Add.
     absl::StatusOr<std::vector<GraspVerdict>> verdicts =
-        EvaluateAll(*evaluator, *scene, e.grasps, grasp_file, args.threads);
+        EvaluateAll(grippers, which, *scene, e.grasps, grasp_file, args.threads);
     if (!verdicts.ok()) return Fail(verdicts.status());
     e.verdicts = *std::move(verdicts);
     if (args.json) {
@@ -128,7 +187,7 @@ int Run(EvalArgs args) {
     }
     if (!args.overlay.empty()) {
       const std::string path = OverlayPath(args, s);
-      if (absl::Status drawn = DrawGraspOverlay(*scene, *gripper, e, path); !drawn.ok()) {
+      if (absl::Status drawn = DrawGraspOverlay(*scene, models, e, path); !drawn.ok()) {
         return Fail(drawn);
       }
       std::fprintf(stderr, "fitgrasp-eval: wrote %s\n", path.c_str());
@@ -155,7 +214,10 @@ int main(int argc, char** argv) try {
   app.add_option("--grasps", args.grasps,
                  "Grasp JSON-lines file(s), one per scene in order ('-' = stdin; default "
                  "DIR/grasps.jsonl)");
-  app.add_option("--gripper", args.gripper, "Gripper YAML, or a bundled gripper's name")
+  app.add_option("--gripper", args.grippers,
+                 "Gripper YAML, or a bundled gripper's name; several (repeated or comma-separated) "
+                 "for a tool set's grasps, which name theirs (first: lines naming none)")
+      ->delimiter(',')
       ->capture_default_str();
   app.add_flag("--json", args.json, "One JSON object per grasp, then a summary object");
   app.add_option("--overlay", args.overlay,

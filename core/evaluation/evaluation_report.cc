@@ -36,6 +36,7 @@ std::string VerdictJsonLine(const SceneEvaluation& evaluation, int index) {
   const json j = {{"scene", evaluation.scene},
                   {"index", index},
                   {"line", g.line},
+                  {"gripper", g.gripper ? json(*g.gripper) : json(nullptr)},
                   {"success", v.success},
                   {"reason", v.reason},
                   {"width", v.width},

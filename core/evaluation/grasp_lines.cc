@@ -105,6 +105,13 @@ absl::StatusOr<PlannedGrasp> ParseGrasp(const json& object, const LineReader& r)
     if (!object.at("rank").is_number_integer()) return r.Error("field 'rank' must be an integer");
     g.rank = object.at("rank").get<int>();
   }
+  if (object.contains("gripper") && !object.at("gripper").is_null()) {
+    const json& name = object.at("gripper");
+    if (!name.is_string() || name.get<std::string>().empty()) {
+      return r.Error("field 'gripper' must be a gripper's name (a non-empty string)");
+    }
+    g.gripper = name.get<std::string>();
+  }
   return g;
 }
 

@@ -24,6 +24,9 @@ struct PlannedGrasp {
   std::optional<bool> collision_free;
   std::optional<double> score;
   std::optional<int> rank;
+  /// Name of the gripper that planned it (`fitgrasp plan` names it on every line; a tool set's
+  /// lines name different ones).
+  std::optional<std::string> gripper;
 };
 
 /// How far a quaternion's norm may be from 1 before the line is rejected (a planner bug, not
@@ -32,7 +35,8 @@ inline constexpr double kQuaternionNormTolerance = 1e-3;
 
 /// Parses JSON lines: one object per line with `position` [3], `quaternion_wxyz` [4] (norm
 /// within kQuaternionNormTolerance of 1) and `width` (> 0), optionally `pregrasp_width`
-/// (> 0), `fit_error`, `collision_free`, `score`, `rank`; other keys are ignored, blank lines
+/// (> 0), `fit_error`, `collision_free`, `score`, `rank`, `gripper` (a non-empty string); other
+/// keys are ignored, blank lines
 /// and any object with a `summary` key are skipped. `source` names the text in errors. Errors
 /// (kInvalidArgument) read "SOURCE:LINE: ..." and name the field: not JSON, not an object, missing
 /// or non-numeric field, NaN (JSON null) or infinite value, wrong array length, non-unit

@@ -72,7 +72,22 @@ absl::Status Validate(const GraspOverlayOptions& options) {
 absl::Status DrawGraspOverlay(const GroundTruthScene& scene, const GripperModel& gripper,
                               const SceneEvaluation& evaluation, const std::string& png_path,
                               const GraspOverlayOptions& options) {
+  return DrawGraspOverlay(scene,
+                          std::vector<const GripperModel*>(evaluation.verdicts.size(), &gripper),
+                          evaluation, png_path, options);
+}
+
+absl::Status DrawGraspOverlay(const GroundTruthScene& scene,
+                              const std::vector<const GripperModel*>& grippers,
+                              const SceneEvaluation& evaluation, const std::string& png_path,
+                              const GraspOverlayOptions& options) {
   if (absl::Status valid = Validate(options); !valid.ok()) return valid;
+  if (grippers.size() != evaluation.verdicts.size() ||
+      std::find(grippers.begin(), grippers.end(), nullptr) != grippers.end()) {
+    return absl::InvalidArgumentError(absl::StrCat("the overlay needs one gripper per grasp, got ",
+                                                   grippers.size(), " for ",
+                                                   evaluation.verdicts.size(), " grasps"));
+  }
   const CameraDescription& camera = scene.cloud_camera();
   if (camera.depth_png.empty()) {
     return absl::FailedPreconditionError(
@@ -102,7 +117,7 @@ absl::Status DrawGraspOverlay(const GroundTruthScene& scene, const GripperModel&
       const GraspVerdict& v = evaluation.verdicts[i];
       const cv::Scalar colour = v.success ? cv::Scalar(40, 220, 40) : cv::Scalar(40, 40, 240);
       const Eigen::Isometry3d X_CG = X_CW * v.X_WG;
-      for (const TriangleMesh& part : PartMeshes(gripper, v.width)) {
+      for (const TriangleMesh& part : PartMeshes(*grippers[i], v.width)) {
         std::vector<cv::Point2f> pixels;
         for (int k = 0; k < part.num_vertices(); ++k) {
           const Eigen::Vector3d p_C = X_CG * part.vertices.col(k);

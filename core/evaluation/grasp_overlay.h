@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "absl/status/status.h"
 
@@ -31,6 +32,13 @@ absl::Status Validate(const GraspOverlayOptions& options);
 /// missing, kInvalidArgument when it is not a 16-bit single-channel PNG of the camera's size or
 /// for bad options, kInternal when `png_path` cannot be written.
 absl::Status DrawGraspOverlay(const GroundTruthScene& scene, const GripperModel& gripper,
+                              const SceneEvaluation& evaluation, const std::string& png_path,
+                              const GraspOverlayOptions& options = {});
+
+/// The same with each grasp drawn with its own gripper (a tool set's plan): `grippers[i]` for
+/// verdict i. kInvalidArgument also when their counts differ or one is null.
+absl::Status DrawGraspOverlay(const GroundTruthScene& scene,
+                              const std::vector<const GripperModel*>& grippers,
                               const SceneEvaluation& evaluation, const std::string& png_path,
                               const GraspOverlayOptions& options = {});
 

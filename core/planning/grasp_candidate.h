@@ -30,6 +30,7 @@ struct GraspCandidate {
   int rank = -1;               ///< Position in the final best-first list (0 = best).
   int seed_index = -1;         ///< Which ISF start produced it.
   int region = -1;             ///< Explorer region (k-means cluster / detector box).
+  int tool = 0;                ///< Which gripper of a tool set (PlanWithToolSet); 0 for one.
   double found_after_s = 0.0;  ///< Time since the request started.
   /// Turn about the fit's free rotation from its aligned member, or spin about the approach axis
   /// from the checked fit, rad (0: the fit itself). See PlannerOptions::free_rotation_tilt_step

@@ -60,7 +60,24 @@ PinholeView FitView(const PointCloud& cloud, int max_width, int max_height) {
 absl::Status RenderGrasps(const PointCloud& cloud, const GripperModel& gripper,
                           const std::vector<GraspCandidate>& grasps, const PinholeView& view,
                           const std::string& png_path, const GraspRenderOptions& options) {
+  std::vector<GraspCandidate> own = grasps;
+  for (GraspCandidate& g : own) g.tool = 0;
+  GraspRenderOptions one = options;
+  one.name_tools = false;
+  return RenderGrasps(cloud, std::vector<const GripperModel*>{&gripper}, own, view, png_path, one);
+}
+
+absl::Status RenderGrasps(const PointCloud& cloud, const std::vector<const GripperModel*>& grippers,
+                          const std::vector<GraspCandidate>& grasps, const PinholeView& view,
+                          const std::string& png_path, const GraspRenderOptions& options) {
   if (cloud.empty()) return absl::InvalidArgumentError("cannot render an empty cloud");
+  for (const GraspCandidate& g : grasps) {
+    if (g.tool < 0 || g.tool >= static_cast<int>(grippers.size()) ||
+        grippers[static_cast<size_t>(g.tool)] == nullptr) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("grasp of rank ", g.rank, " names tool ", g.tool, " of ", grippers.size()));
+    }
+  }
   // Z-buffer of splatted points.
   cv::Mat depth(view.height, view.width, CV_32F,
                 cv::Scalar(std::numeric_limits<float>::infinity()));
@@ -101,6 +118,7 @@ absl::Status RenderGrasps(const PointCloud& cloud, const GripperModel& gripper,
     const double t = n > 1 ? static_cast<double>(k) / (n - 1) : 0.0;
     const cv::Scalar color(40, 255, 40 + 215 * t);  // BGR: green to yellow.
     const int thickness = k == 0 ? 3 : 2;
+    const GripperModel& gripper = *grippers[static_cast<size_t>(g.tool)];
     const GripperSpec& spec = gripper.spec();
     for (int f = 0; f < 2; ++f) {
       DrawPart(image, view, spec.fingers[static_cast<size_t>(f)].body,
@@ -111,8 +129,10 @@ absl::Status RenderGrasps(const PointCloud& cloud, const GripperModel& gripper,
     if (auto c = Project(view, g.X_CG.translation())) {
       cv::circle(image, *c, 3, cv::Scalar(255, 255, 255), -1, cv::LINE_AA);
       if (options.labels) {
-        cv::putText(image, std::to_string(k), *c + cv::Point2d(6, -6), cv::FONT_HERSHEY_SIMPLEX,
-                    0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+        const std::string label =
+            options.name_tools ? absl::StrCat(k, " ", gripper.name()) : std::to_string(k);
+        cv::putText(image, label, *c + cv::Point2d(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                    cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
       }
     }
   }

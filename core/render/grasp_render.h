@@ -29,6 +29,7 @@ struct GraspRenderOptions {
   int point_radius_px = 1;  ///< Splat radius of each cloud point.
   int max_grasps = 20;      ///< Draw at most this many (best first).
   bool labels = true;       ///< Rank number beside each grasp.
+  bool name_tools = true;   ///< With several grippers, the gripper's name after the rank.
   std::string title;        ///< Text in the top-left corner (e.g. the summary line).
 };
 
@@ -38,6 +39,13 @@ struct GraspRenderOptions {
 /// Writes a PNG. Errors: kInvalidArgument for an empty cloud, kInternal when the file cannot be
 /// written.
 absl::Status RenderGrasps(const PointCloud& cloud, const GripperModel& gripper,
+                          const std::vector<GraspCandidate>& grasps, const PinholeView& view,
+                          const std::string& png_path, const GraspRenderOptions& options = {});
+
+/// The same for the grasps of a tool set (PlanWithToolSet): each grasp drawn with
+/// `grippers[grasp.tool]`, labelled with its rank and that gripper's name. kInvalidArgument also
+/// when a grasp's tool has no gripper here.
+absl::Status RenderGrasps(const PointCloud& cloud, const std::vector<const GripperModel*>& grippers,
                           const std::vector<GraspCandidate>& grasps, const PinholeView& view,
                           const std::string& png_path, const GraspRenderOptions& options = {});
 

@@ -110,6 +110,23 @@ PointCloud Perturb(const PointCloud& cloud, double sigma, double drop_fraction, 
   return out;
 }
 
+PointCloud FlatBarOnTable() {
+  const double table_z = 0.5, top_z = 0.494, step = 0.001;
+  std::mt19937_64 random(5);
+  std::normal_distribution<double> noise(0.0, 0.0008);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -0.06; x <= 0.06; x += step) {
+    for (double y = -0.05; y <= 0.05; y += step) {
+      const bool on_bar = std::abs(x) <= 0.030 && std::abs(y) <= 0.010;
+      p.emplace_back(x, y, (on_bar ? top_z : table_z) + noise(random));
+      n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  PointCloud cloud = CloudFrom(p, n);
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
 PointCloud TableOnly(double table_z, double spacing) {
   PointCloud cloud;
   const int n = static_cast<int>(std::round(0.2 / spacing)) + 1;

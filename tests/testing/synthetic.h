@@ -49,6 +49,11 @@ PointCloud CloudFrom(const std::vector<Eigen::Vector3d>& p, const std::vector<Ei
 /// upper half, sampled at `spacing`, normals toward the camera, sensor origin set.
 PointCloud ShaftOnTable(double radius = 0.010, double table_z = 0.5, double spacing = 0.001);
 
+/// What a camera at the origin looking down +z sees of a 60 x 20 x 6 mm flat bar lying along x on
+/// a table at z = 0.5: the table around it and the bar's top face (its sides are hidden), with
+/// 0.8 mm of depth noise (the simulated bins' stereo noise at 0.65 m), sensor origin set.
+PointCloud FlatBarOnTable();
+
 /// Only the table of ShaftOnTable: nothing a 10-30 mm jaw can grasp.
 PointCloud TableOnly(double table_z = 0.5, double spacing = 0.001);
 

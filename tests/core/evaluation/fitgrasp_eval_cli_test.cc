@@ -79,6 +79,44 @@ TEST(FitgraspEvalCliTest, AggregatesSeveralScenesAndWritesOverlays) {
   EXPECT_TRUE(std::filesystem::exists(a.parent_path() / "overlay_b.png"));
 }
 
+// A tool set's grasp lines name their grippers: each is judged with its own. The good grasp of
+// ShaftScene, 20 mm across the shaft, holds with the default grooves; as a bore gripper's (an
+// internal grip) the same pose pushes its blades' backs onto the shaft.
+TEST(FitgraspEvalCliTest, JudgesEachGraspWithTheGripperItNames) {
+  const auto scene = ShaftScene("a");
+  std::ifstream in(scene / "grasps.jsonl");
+  std::string good;
+  std::getline(in, good);
+  nlohmann::json as_bore = nlohmann::json::parse(good);
+  as_bore["gripper"] = "bore";
+  nlohmann::json as_unknown = as_bore;
+  as_unknown["gripper"] = "no_such_tool";
+  std::ofstream(scene / "set.jsonl") << good << "\n" << as_bore.dump() << "\n";
+  std::ofstream(scene / "unknown.jsonl") << good << "\n" << as_unknown.dump() << "\n";
+
+  const CliRun run =
+      Eval("--scene " + scene.string() + " --grasps " + (scene / "set.jsonl").string() + " --json");
+  const CliRun drawn =
+      Eval("--scene " + scene.string() + " --grasps " + (scene / "set.jsonl").string() +
+           " --overlay " + (scene / "set.png").string());
+  const CliRun unknown =
+      Eval("--scene " + scene.string() + " --grasps " + (scene / "unknown.jsonl").string());
+
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  std::istringstream lines(run.out);
+  std::string first, second;
+  std::getline(lines, first);
+  std::getline(lines, second);
+  EXPECT_EQ(nlohmann::json::parse(first)["gripper"], "default");  // Names none: --gripper's.
+  EXPECT_EQ(nlohmann::json::parse(first)["reason"], "ok");
+  EXPECT_EQ(nlohmann::json::parse(second)["gripper"], "bore");
+  EXPECT_EQ(nlohmann::json::parse(second)["success"], false);
+  EXPECT_EQ(drawn.exit_code, 0) << drawn.out;
+  EXPECT_TRUE(std::filesystem::exists(scene / "set.png"));
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.out, HasSubstr("unknown.jsonl:2: the grasp names gripper 'no_such_tool'"));
+}
+
 TEST(FitgraspEvalCliTest, BadInputExitsWithTwoAndNamesIt) {
   const auto scene = ShaftScene("a");
   std::ofstream(scene / "bad.jsonl") << "{\"position\": [0, 0, 0.5]}\n{oops\n";

@@ -97,6 +97,28 @@ TEST(GraspLinesTest, ReadsThePregraspWidthAndRejectsANonPositiveOne) {
   EXPECT_THAT(bad.status().message(), HasSubstr("field 'pregrasp_width' (0 m) must be > 0"));
 }
 
+TEST(GraspLinesTest, ReadsTheGrippersNameAndRejectsOneThatIsNotAName) {
+  const auto named =
+      ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
+                      R"("width": 0.02, "gripper": "pin"})",
+                      "g");
+  const auto number =
+      ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
+                      R"("width": 0.02, "gripper": 3})",
+                      "g");
+  const auto empty =
+      ParseGraspLines(R"({"position": [0, 0, 0.4], "quaternion_wxyz": [1, 0, 0, 0], )"
+                      R"("width": 0.02, "gripper": ""})",
+                      "g");
+
+  ASSERT_TRUE(named.ok()) << named.status();
+  EXPECT_EQ(named->front().gripper, "pin");
+  EXPECT_FALSE(ParseGraspLines(kTwoGrasps, "g")->front().gripper.has_value());
+  EXPECT_THAT(number.status().message(),
+              HasSubstr("g:1: field 'gripper' must be a gripper's name"));
+  EXPECT_THAT(empty.status().message(), HasSubstr("field 'gripper' must be a gripper's name"));
+}
+
 TEST(GraspLinesTest, MissingFileIsNotFound) {
   const auto grasps = LoadGraspLines("/nonexistent/grasps.jsonl");
 

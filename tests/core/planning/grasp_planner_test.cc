@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -207,26 +206,6 @@ TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
   }
 }
 
-// What a camera at the origin looking down +z sees of a 60 x 20 x 6 mm flat bar lying along x on
-// a table at z = 0.5: the table around it and the bar's top face (its sides are hidden), with
-// 0.8 mm of depth noise (the simulated bins' stereo noise at 0.65 m).
-PointCloud FlatBarOnTable() {
-  const double table_z = 0.5, top_z = 0.494, step = 0.001;
-  std::mt19937_64 random(5);
-  std::normal_distribution<double> noise(0.0, 0.0008);
-  std::vector<Eigen::Vector3d> p, n;
-  for (double x = -0.06; x <= 0.06; x += step) {
-    for (double y = -0.05; y <= 0.05; y += step) {
-      const bool on_bar = std::abs(x) <= 0.030 && std::abs(y) <= 0.010;
-      p.emplace_back(x, y, (on_bar ? top_z : table_z) + noise(random));
-      n.emplace_back(0.0, 0.0, -1.0);
-    }
-  }
-  PointCloud cloud = testing::CloudFrom(p, n);
-  cloud.sensor_origin = Eigen::Vector3d::Zero();
-  return cloud;
-}
-
 // grippers/plate's 5 mm pads hold a 6 mm bar across its width with their tips above the table;
 // grippers/flat_pad's 14 mm pads, lifted clear of the table, keep too little of their face on it.
 // (Plan seeds 1-8 gave 3-6 grasps with the plate pads, 2-4 with flat_pad's; seed 4: 6 and 2.
@@ -238,7 +217,7 @@ TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
     const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/" + name));
     const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
     PlanRequest request;
-    request.cloud = FlatBarOnTable();
+    request.cloud = testing::FlatBarOnTable();
     request.seed = 4;
     request.options.max_grasps = 6;
     request.options.max_isf_runs = 80;

@@ -1,0 +1,106 @@
+#include "core/planning/tool_set_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "absl/strings/str_cat.h"
+
+namespace fitgrasp {
+
+absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
+                                                  const std::vector<Tool>& tools,
+                                                  const PlanRequest& request,
+                                                  const GraspCallback& on_grasp,
+                                                  const PlanControl& control) {
+  using Clock = std::chrono::steady_clock;
+  if (tools.empty()) return absl::InvalidArgumentError("a tool set needs at least one gripper");
+  if (request.options.max_grasps < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("max_grasps must be >= 1, got ", request.options.max_grasps));
+  }
+  for (size_t t = 0; t < tools.size(); ++t) {
+    if (tools[t].gripper == nullptr || tools[t].collision == nullptr) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("tool ", t, " has no gripper model or collision volume"));
+    }
+    if (absl::Status s = Validate(tools[t].options); !s.ok()) {
+      return absl::Status(s.code(),
+                          absl::StrCat("gripper '", tools[t].gripper->name(), "': ", s.message()));
+    }
+  }
+  const auto ms_since = [&control](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(t - control.start).count();
+  };
+  ToolSetPlanResult out;
+  std::vector<GraspCandidate> all;
+  bool cut_short = false;
+  int empty_bins = 0;
+  for (size_t t = 0; t < tools.size(); ++t) {
+    const bool cancelled = control.cancel != nullptr && control.cancel->load();
+    if (cancelled || (control.deadline && Clock::now() >= *control.deadline)) {
+      out.stop_reason = cancelled ? "cancelled" : "deadline";
+      cut_short = true;
+      break;
+    }
+    PlanRequest r = request;
+    r.options = tools[t].options;
+    const PlanControl own{
+        .start = Clock::now(), .deadline = control.deadline, .cancel = control.cancel};
+    const double offset_s = ms_since(own.start) * 1e-3;
+    const GraspCallback stamp = [&](const GraspCandidate& found) {
+      GraspCandidate g = found;
+      g.tool = static_cast<int>(t);
+      g.found_after_s += offset_s;
+      if (out.first_grasp_ms < 0.0) out.first_grasp_ms = g.found_after_s * 1e3;
+      if (on_grasp) on_grasp(g);
+    };
+    absl::StatusOr<PlanResult> plan =
+        planner.Plan(*tools[t].gripper, *tools[t].collision, r, stamp, own);
+    if (!plan.ok()) {
+      return absl::Status(plan.status().code(), absl::StrCat("gripper '", tools[t].gripper->name(),
+                                                             "': ", plan.status().message()));
+    }
+    for (GraspCandidate& g : plan->grasps) {
+      g.tool = static_cast<int>(t);
+      g.found_after_s += offset_s;
+      all.push_back(g);
+    }
+    out.isf_runs += plan->isf_runs;
+    if (plan->stop_reason == "cancelled" || plan->stop_reason == "deadline") {
+      out.stop_reason = plan->stop_reason;
+      cut_short = true;
+    }
+    if (plan->stop_reason == "empty_bin") ++empty_bins;
+    out.per_tool.push_back(*std::move(plan));
+    if (cut_short) break;
+  }
+  // Each tool's list is already best first; a stable sort on the same key keeps, among equals,
+  // the tools' order and each tool's own order.
+  std::stable_sort(all.begin(), all.end(), [](const GraspCandidate& a, const GraspCandidate& b) {
+    if (a.clear_approach != b.clear_approach) return a.clear_approach;
+    return a.score > b.score;
+  });
+  if (static_cast<int>(all.size()) > request.options.max_grasps) {
+    all.resize(static_cast<size_t>(request.options.max_grasps));
+  }
+  for (size_t i = 0; i < all.size(); ++i) all[i].rank = static_cast<int>(i);
+  out.grasps = std::move(all);
+  if (static_cast<int>(out.grasps.size()) == request.options.max_grasps) {
+    out.stop_reason = "max_grasps";
+  } else if (!cut_short) {
+    out.stop_reason =
+        empty_bins == static_cast<int>(tools.size()) ? "empty_bin" : "tools_exhausted";
+  }
+  if (out.grasps.empty()) {
+    for (size_t t = 0; t < out.per_tool.size(); ++t) {
+      absl::StrAppend(&out.no_grasp_reason, t == 0 ? "" : "; ", tools[t].gripper->name(), ": ",
+                      out.per_tool[t].no_grasp_reason);
+    }
+    if (out.no_grasp_reason.empty()) out.no_grasp_reason = "stopped before any gripper planned";
+  }
+  out.total_ms = ms_since(Clock::now());
+  return out;
+}
+
+}  // namespace fitgrasp
