@@ -307,6 +307,7 @@ PlanResult Combined(const ToolSetPlanResult& set) {
   r.first_grasp_ms = set.first_grasp_ms;
   r.total_ms = set.total_ms;
   r.no_grasp_reason = set.no_grasp_reason;
+  r.prepare_ms = set.shared_prepare_ms;
   for (const PlanResult& t : set.per_tool) {
     r.explorer = t.explorer;
     for (const auto& [reason, n] : t.rejections) r.rejections[reason] += n;

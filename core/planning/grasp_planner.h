@@ -216,6 +216,9 @@ class GraspPlanner {
                                   const PlanControl& control = {},
                                   Explorer* explorer = nullptr) const;
 
+  /// The pool the ISF work runs on (may be null).
+  ThreadPool* pool() const { return pool_; }
+
  private:
   ThreadPool* pool_;
 };

@@ -2,11 +2,51 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
 
+#include "core/geometry/cloud_validation.h"
+#include "core/geometry/normal_estimation.h"
+#include "core/geometry/voxel_filter.h"
+
 namespace fitgrasp {
+namespace {
+
+// Whether every tool prepares a cloud without normals the same way: thinned on one voxel, normals
+// estimated with the same neighbourhood and viewpoint.
+bool SamePreparation(const std::vector<Tool>& tools) {
+  const ScenePreparationOptions& a = tools.front().options.scene;
+  for (const Tool& t : tools) {
+    const ScenePreparationOptions& b = t.options.scene;
+    if (b.voxel != a.voxel || b.normals.k_neighbors != a.normals.k_neighbors ||
+        b.normals.radius != a.normals.radius || b.normals.threads != a.normals.threads ||
+        b.normals.viewpoint.has_value() != a.normals.viewpoint.has_value() ||
+        (b.normals.viewpoint && *b.normals.viewpoint != *a.normals.viewpoint)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The first steps of PlanningScene::Build, done once: `cloud` thinned on `o.voxel`, with normals
+// estimated toward its sensor origin.
+absl::StatusOr<PointCloud> ThinWithNormals(const PointCloud& cloud,
+                                           const ScenePreparationOptions& o, ThreadPool* pool) {
+  if (absl::Status valid = ValidateSceneCloud(cloud, o.limits); !valid.ok()) return valid;
+  PointCloud thinned = o.voxel > 0.0 ? VoxelThin(cloud, o.voxel) : cloud;
+  thinned.sensor_origin = cloud.sensor_origin;
+  NormalEstimationOptions normals = o.normals;
+  if (!normals.viewpoint) normals.viewpoint = cloud.sensor_origin.value_or(Eigen::Vector3d::Zero());
+  if (pool != nullptr) normals.threads = std::max(normals.threads, pool->num_threads());
+  absl::StatusOr<Eigen::Matrix3Xd> n = EstimateNormals(thinned, normals);
+  if (!n.ok()) return n.status();
+  thinned.normals = *std::move(n);
+  return thinned;
+}
+
+}  // namespace
 
 absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
                                                   const std::vector<Tool>& tools,
@@ -33,6 +73,20 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
     return std::chrono::duration<double, std::milli>(t - control.start).count();
   };
   ToolSetPlanResult out;
+  // A cloud without normals: thin it and estimate them once, then let each tool take it as it is.
+  std::optional<PlanRequest> prepared;
+  std::vector<Tool> own_tools = tools;
+  if (tools.size() > 1 && !request.cloud.has_normals() && SamePreparation(tools)) {
+    const auto t0 = Clock::now();
+    absl::StatusOr<PointCloud> cloud =
+        ThinWithNormals(request.cloud, tools.front().options.scene, planner.pool());
+    if (!cloud.ok()) return cloud.status();
+    prepared = request;
+    prepared->cloud = *std::move(cloud);
+    for (Tool& t : own_tools) t.options.scene.voxel = 0.0;  // Thinned already.
+    out.shared_prepare_ms = ms_since(Clock::now()) - ms_since(t0);
+  }
+  const PlanRequest& base = prepared ? *prepared : request;
   std::vector<GraspCandidate> all;
   bool cut_short = false;
   int empty_bins = 0;
@@ -43,8 +97,8 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
       cut_short = true;
       break;
     }
-    PlanRequest r = request;
-    r.options = tools[t].options;
+    PlanRequest r = base;
+    r.options = own_tools[t].options;
     const PlanControl own{
         .start = Clock::now(), .deadline = control.deadline, .cancel = control.cancel};
     const double offset_s = ms_since(own.start) * 1e-3;
@@ -67,6 +121,7 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
       all.push_back(g);
     }
     out.isf_runs += plan->isf_runs;
+    plan->input_points = request.cloud.size();
     if (plan->stop_reason == "cancelled" || plan->stop_reason == "deadline") {
       out.stop_reason = plan->stop_reason;
       cut_short = true;

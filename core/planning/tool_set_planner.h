@@ -38,8 +38,11 @@ struct ToolSetPlanResult {
   std::string stop_reason;
   int isf_runs = 0;              ///< Over all tools.
   double first_grasp_ms = -1.0;  ///< Since the call; -1 when no tool found one.
-  double total_ms = 0.0;         ///< Wall time of the call (the tools plan one after another).
-  std::string no_grasp_reason;   ///< When no tool found a grasp: each tool's reason, named.
+  /// Thinning the cloud and estimating its normals once for every tool, ms (0 when each tool
+  /// prepared its own: the cloud had normals, or the tools thin or estimate differently).
+  double shared_prepare_ms = 0.0;
+  double total_ms = 0.0;        ///< Wall time of the call (the tools plan one after another).
+  std::string no_grasp_reason;  ///< When no tool found a grasp: each tool's reason, named.
 };
 
 /// Past the paper: plans `request` with every tool in turn (each with its own options; the
@@ -48,7 +51,10 @@ struct ToolSetPlanResult {
 /// with the gripper that fits it. `on_grasp` receives each accepted grasp as it is found, with
 /// `tool` set; each tool's grasps carry `found_after_s` from the start of this call. Each tool
 /// gets its own time budget (its options' time_budget_s); `control`'s deadline and cancel flag
-/// bound the whole call. Deterministic for a given seed, like one plan.
+/// bound the whole call. Deterministic for a given seed, like one plan. A cloud without normals
+/// (a real sensor's) is thinned and given normals once, as each plan would (PlanningScene::Build),
+/// when every tool thins on the same voxel and estimates normals the same way (the shipped
+/// grippers do): six plans of a 212k-point scan spent 9.9 s preparing it six times.
 /// Errors: kInvalidArgument for no tool, a null gripper or volume, or a tool's bad options (its
 /// gripper named); otherwise those of GraspPlanner::Plan, prefixed with the tool's gripper name.
 absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,

@@ -108,27 +108,35 @@ TEST(ToolSetPlannerTest, MergesEachGrippersGraspsIntoOneRankedList) {
 }
 
 // Bore blades find nothing to open into on a shaft: the set gives exactly what the groove gripper
-// gives alone, every grasp its (second) tool's.
+// gives alone, every grasp its (second) tool's. Also for a cloud without normals, which the set
+// thins and gives normals once for both.
 TEST(ToolSetPlannerTest, AGripperThatFitsNothingAddsNothing) {
   const GraspPlanner planner;
   const Tool groove = ToolOf("default", 4);
-  const PlanRequest request = Request(testing::ShaftOnTable(), 4);
-  PlanRequest alone_request = request;
-  alone_request.options = groove.options;
+  PointCloud bare = testing::ShaftOnTable();
+  bare.normals.resize(3, 0);
+  for (const bool with_normals : {true, false}) {
+    SCOPED_TRACE(with_normals ? "with normals" : "without normals");
+    const PlanRequest request = Request(with_normals ? testing::ShaftOnTable() : bare, 4);
+    PlanRequest alone_request = request;
+    alone_request.options = groove.options;
 
-  const auto set = PlanWithToolSet(planner, {ToolOf("bore", 4), groove}, request);
-  const auto alone = planner.Plan(*groove.gripper, *groove.collision, alone_request);
+    const auto set = PlanWithToolSet(planner, {ToolOf("bore", 4), groove}, request);
+    const auto alone = planner.Plan(*groove.gripper, *groove.collision, alone_request);
 
-  ASSERT_TRUE(set.ok()) << set.status();
-  ASSERT_TRUE(alone.ok()) << alone.status();
-  EXPECT_TRUE(set->per_tool[0].grasps.empty());
-  EXPECT_FALSE(set->per_tool[0].no_grasp_reason.empty());
-  ASSERT_GE(alone->grasps.size(), 1u);
-  ASSERT_EQ(set->grasps.size(), alone->grasps.size());
-  for (size_t i = 0; i < alone->grasps.size(); ++i) {
-    EXPECT_EQ(set->grasps[i].tool, 1);
-    EXPECT_TRUE(set->grasps[i].X_CG.isApprox(alone->grasps[i].X_CG)) << "grasp " << i;
-    EXPECT_EQ(set->grasps[i].width, alone->grasps[i].width);
+    ASSERT_TRUE(set.ok()) << set.status();
+    ASSERT_TRUE(alone.ok()) << alone.status();
+    EXPECT_EQ(set->shared_prepare_ms > 0.0, !with_normals);
+    EXPECT_TRUE(set->per_tool[0].grasps.empty());
+    EXPECT_FALSE(set->per_tool[0].no_grasp_reason.empty());
+    EXPECT_EQ(set->per_tool[1].input_points, request.cloud.size());
+    ASSERT_GE(alone->grasps.size(), 1u);
+    ASSERT_EQ(set->grasps.size(), alone->grasps.size());
+    for (size_t i = 0; i < alone->grasps.size(); ++i) {
+      EXPECT_EQ(set->grasps[i].tool, 1);
+      EXPECT_TRUE(set->grasps[i].X_CG.isApprox(alone->grasps[i].X_CG)) << "grasp " << i;
+      EXPECT_EQ(set->grasps[i].width, alone->grasps[i].width);
+    }
   }
 }
 
