@@ -426,7 +426,6 @@ int RunPlan(const PlanArgs& args) {
                    tool_set ? ", " : "", g.width * 1e3, g.point_to_plane_rms * 1e3);
     }
   };
-  std::vector<std::vector<SeedOutcome>> traces;  // Per tool.
   absl::StatusOr<PlanResult> result;
   std::optional<ToolSetPlanResult> set;
   if (tool_set) {
@@ -434,17 +433,21 @@ int RunPlan(const PlanArgs& args) {
     if (!planned.ok()) return Fail(planned.status());
     set = *std::move(planned);
     result = Combined(*set);
-    for (const PlanResult& t : set->per_tool) traces.push_back(t.seed_outcomes);
   } else {
     result = args.server.empty() ? planner.Plan(*gripper, volumes.front(), request, on_grasp)
                                  : PlanOnServer(args, gripper->name(), request, on_grasp);
-    if (result.ok()) traces.push_back(result->seed_outcomes);
   }
   if (!result.ok()) return Fail(result.status());
   if (!args.trace.empty()) {
     std::ofstream trace(args.trace);
-    for (size_t t = 0; t < traces.size(); ++t) {
-      for (const SeedOutcome& o : traces[t]) {
+    std::vector<const PlanResult*> plans;  // Each tool's own runs, in the tools' order.
+    if (set) {
+      for (const PlanResult& p : set->per_tool) plans.push_back(&p);
+    } else {
+      plans.push_back(&*result);
+    }
+    for (size_t t = 0; t < plans.size(); ++t) {
+      for (const SeedOutcome& o : plans[t]->seed_outcomes) {
         trace << SeedOutcomeJson(o, models[t]->name()).dump() << '\n';
       }
     }

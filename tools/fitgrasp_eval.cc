@@ -166,14 +166,14 @@ int Run(EvalArgs args) {
     if (!grasps.ok()) return Fail(grasps.status());
     SceneEvaluation e{args.scenes[s], *std::move(grasps), {}};
     std::vector<size_t> which;
-    std::vector<const GripperModel*> models;
+    std::vector<const GripperModel*> models;  // Stay put: each entry lives on the heap.
     for (PlannedGrasp& g : e.grasps) {
       absl::StatusOr<size_t> i = grippers.For(g, grasp_file);
       if (!i.ok()) return Fail(i.status());
       which.push_back(*i);
-      g.gripper = grippers.model(*i).name();  // The verdict names the gripper it was judged with.
+      models.push_back(&grippers.model(*i));
+      g.gripper = models.back()->name();  // The verdict names the gripper it was judged with.
     }
-    for (size_t i : which) models.push_back(&grippers.model(i));  // After every Add.
     absl::StatusOr<std::vector<GraspVerdict>> verdicts =
         EvaluateAll(grippers, which, *scene, e.grasps, grasp_file, args.threads);
     if (!verdicts.ok()) return Fail(verdicts.status());

@@ -36,11 +36,10 @@ inline constexpr double kQuaternionNormTolerance = 1e-3;
 /// Parses JSON lines: one object per line with `position` [3], `quaternion_wxyz` [4] (norm
 /// within kQuaternionNormTolerance of 1) and `width` (> 0), optionally `pregrasp_width`
 /// (> 0), `fit_error`, `collision_free`, `score`, `rank`, `gripper` (a non-empty string); other
-/// keys are ignored, blank lines
-/// and any object with a `summary` key are skipped. `source` names the text in errors. Errors
-/// (kInvalidArgument) read "SOURCE:LINE: ..." and name the field: not JSON, not an object, missing
-/// or non-numeric field, NaN (JSON null) or infinite value, wrong array length, non-unit
-/// quaternion, width <= 0, pregrasp_width <= 0.
+/// keys are ignored, blank lines and any object with a `summary` key are skipped. `source` names
+/// the text in errors. Errors (kInvalidArgument) read "SOURCE:LINE: ..." and name the field: not
+/// JSON, not an object, missing or non-numeric field, NaN (JSON null) or infinite value, wrong
+/// array length, non-unit quaternion, width <= 0, pregrasp_width <= 0.
 absl::StatusOr<std::vector<PlannedGrasp>> ParseGraspLines(const std::string& text,
                                                           const std::string& source);
 

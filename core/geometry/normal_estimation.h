@@ -20,6 +20,8 @@ struct NormalEstimationOptions {
   std::optional<Eigen::Vector3d> viewpoint = std::nullopt;
   /// Threads for PCL's OpenMP estimator (>= 1).
   int threads = 1;
+
+  bool operator==(const NormalEstimationOptions&) const = default;
 };
 
 /// Unit normals (3xN) for `cloud` by PCA over neighbourhoods (PCL NormalEstimationOMP), oriented

@@ -89,6 +89,35 @@ absl::Status Validate(const ScenePreparationOptions& o) {
   return absl::OkStatus();
 }
 
+absl::StatusOr<PointCloud> ThinWithNormals(const PointCloud& cloud_C,
+                                           const ScenePreparationOptions& options, ThreadPool* pool,
+                                           ScenePreparationTimes* times) {
+  auto t = Clock::now();
+  auto lap = [&t] {
+    const auto now = Clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - t).count();
+    t = now;
+    return ms;
+  };
+  PointCloud cloud = options.voxel > 0.0 ? VoxelThin(cloud_C, options.voxel) : cloud_C;
+  cloud.sensor_origin = cloud_C.sensor_origin;
+  const double thin_ms = lap();
+  if (!cloud.has_normals()) {
+    NormalEstimationOptions normals = options.normals;
+    if (!normals.viewpoint)
+      normals.viewpoint = cloud_C.sensor_origin.value_or(Eigen::Vector3d::Zero());
+    // As many threads as the pool has: the estimate is most of the preparation of a cloud that
+    // comes without normals (a 212k-point Kinect scene: 2.3 of 3.1 s on one thread).
+    if (pool != nullptr) normals.threads = std::max(normals.threads, pool->num_threads());
+    FITGRASP_ASSIGN_OR_RETURN(cloud.normals, EstimateNormals(cloud, normals));
+  }
+  if (times != nullptr) {
+    times->thin_ms = thin_ms;
+    times->normals_ms = lap();
+  }
+  return cloud;
+}
+
 absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                                                    const std::optional<AlignedBox>& roi_C,
                                                    const std::optional<BinModel>& bin,
@@ -114,21 +143,9 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
     last = now;
     return ms;
   };
-  PointCloud cloud = options.voxel > 0.0 ? VoxelThin(cloud_C, options.voxel) : cloud_C;
-  times.thin_ms = lap();
-  cloud.sensor_origin = cloud_C.sensor_origin;
-  bool estimated = false;
-  if (!cloud.has_normals()) {
-    NormalEstimationOptions normals = options.normals;
-    if (!normals.viewpoint)
-      normals.viewpoint = cloud_C.sensor_origin.value_or(Eigen::Vector3d::Zero());
-    // As many threads as the pool has: the estimate is most of the preparation of a cloud that
-    // comes without normals (a 212k-point Kinect scene: 2.3 of 3.1 s on one thread).
-    if (pool != nullptr) normals.threads = std::max(normals.threads, pool->num_threads());
-    FITGRASP_ASSIGN_OR_RETURN(cloud.normals, EstimateNormals(cloud, normals));
-    estimated = true;
-  }
-  times.normals_ms = lap();
+  const bool estimated = !cloud_C.has_normals();
+  FITGRASP_ASSIGN_OR_RETURN(PointCloud cloud, ThinWithNormals(cloud_C, options, pool, &times));
+  lap();
   const Eigen::Isometry3d X_BC = bin ? bin->X_CB.inverse() : Eigen::Isometry3d::Identity();
   std::vector<int> inside;
   inside.reserve(static_cast<size_t>(cloud.size()));

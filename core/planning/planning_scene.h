@@ -74,6 +74,15 @@ struct ScenePreparationTimes {
   double total_ms = 0.0;
 };
 
+/// The first step of PlanningScene::Build, on its own: `cloud_C` thinned on `options.voxel`,
+/// with normals estimated (options.normals, toward the sensor origin, on the pool's threads)
+/// when it has none. The cloud is not validated here (ValidateSceneCloud). `times` (may be null)
+/// gets thin_ms and normals_ms.
+absl::StatusOr<PointCloud> ThinWithNormals(const PointCloud& cloud_C,
+                                           const ScenePreparationOptions& options,
+                                           ThreadPool* pool = nullptr,
+                                           ScenePreparationTimes* times = nullptr);
+
 /// kInvalidArgument naming the bad field.
 absl::Status Validate(const ScenePreparationOptions& options);
 

@@ -2,48 +2,22 @@
 
 #include <algorithm>
 #include <chrono>
-#include <optional>
 #include <utility>
 
 #include "absl/strings/str_cat.h"
 
 #include "core/geometry/cloud_validation.h"
-#include "core/geometry/normal_estimation.h"
-#include "core/geometry/voxel_filter.h"
 
 namespace fitgrasp {
 namespace {
 
-// Whether every tool prepares a cloud without normals the same way: thinned on one voxel, normals
-// estimated with the same neighbourhood and viewpoint.
+// Whether every tool prepares a cloud without normals alike: thinned on one voxel, normals
+// estimated with the same options.
 bool SamePreparation(const std::vector<Tool>& tools) {
   const ScenePreparationOptions& a = tools.front().options.scene;
-  for (const Tool& t : tools) {
-    const ScenePreparationOptions& b = t.options.scene;
-    if (b.voxel != a.voxel || b.normals.k_neighbors != a.normals.k_neighbors ||
-        b.normals.radius != a.normals.radius || b.normals.threads != a.normals.threads ||
-        b.normals.viewpoint.has_value() != a.normals.viewpoint.has_value() ||
-        (b.normals.viewpoint && *b.normals.viewpoint != *a.normals.viewpoint)) {
-      return false;
-    }
-  }
-  return true;
-}
-
-// The first steps of PlanningScene::Build, done once: `cloud` thinned on `o.voxel`, with normals
-// estimated toward its sensor origin.
-absl::StatusOr<PointCloud> ThinWithNormals(const PointCloud& cloud,
-                                           const ScenePreparationOptions& o, ThreadPool* pool) {
-  if (absl::Status valid = ValidateSceneCloud(cloud, o.limits); !valid.ok()) return valid;
-  PointCloud thinned = o.voxel > 0.0 ? VoxelThin(cloud, o.voxel) : cloud;
-  thinned.sensor_origin = cloud.sensor_origin;
-  NormalEstimationOptions normals = o.normals;
-  if (!normals.viewpoint) normals.viewpoint = cloud.sensor_origin.value_or(Eigen::Vector3d::Zero());
-  if (pool != nullptr) normals.threads = std::max(normals.threads, pool->num_threads());
-  absl::StatusOr<Eigen::Matrix3Xd> n = EstimateNormals(thinned, normals);
-  if (!n.ok()) return n.status();
-  thinned.normals = *std::move(n);
-  return thinned;
+  return std::all_of(tools.begin(), tools.end(), [&a](const Tool& t) {
+    return t.options.scene.voxel == a.voxel && t.options.scene.normals == a.normals;
+  });
 }
 
 }  // namespace
@@ -73,20 +47,21 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
     return std::chrono::duration<double, std::milli>(t - control.start).count();
   };
   ToolSetPlanResult out;
-  // A cloud without normals: thin it and estimate them once, then let each tool take it as it is.
-  std::optional<PlanRequest> prepared;
-  std::vector<Tool> own_tools = tools;
-  if (tools.size() > 1 && !request.cloud.has_normals() && SamePreparation(tools)) {
+  // A cloud without normals: thin it and estimate them once (PlanningScene::Build's first step),
+  // then every tool takes it as it is.
+  PlanRequest r = request;
+  const bool share = tools.size() > 1 && !request.cloud.has_normals() && SamePreparation(tools);
+  if (share) {
+    const ScenePreparationOptions& scene = tools.front().options.scene;
+    if (absl::Status valid = ValidateSceneCloud(request.cloud, scene.limits); !valid.ok()) {
+      return valid;
+    }
     const auto t0 = Clock::now();
-    absl::StatusOr<PointCloud> cloud =
-        ThinWithNormals(request.cloud, tools.front().options.scene, planner.pool());
+    absl::StatusOr<PointCloud> cloud = ThinWithNormals(request.cloud, scene, planner.pool());
     if (!cloud.ok()) return cloud.status();
-    prepared = request;
-    prepared->cloud = *std::move(cloud);
-    for (Tool& t : own_tools) t.options.scene.voxel = 0.0;  // Thinned already.
+    r.cloud = *std::move(cloud);
     out.shared_prepare_ms = ms_since(Clock::now()) - ms_since(t0);
   }
-  const PlanRequest& base = prepared ? *prepared : request;
   std::vector<GraspCandidate> all;
   bool cut_short = false;
   int empty_bins = 0;
@@ -97,8 +72,8 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
       cut_short = true;
       break;
     }
-    PlanRequest r = base;
-    r.options = own_tools[t].options;
+    r.options = tools[t].options;
+    if (share) r.options.scene.voxel = 0.0;  // Thinned already.
     const PlanControl own{
         .start = Clock::now(), .deadline = control.deadline, .cancel = control.cancel};
     const double offset_s = ms_since(own.start) * 1e-3;
