@@ -32,6 +32,9 @@ limits:
   max_time_budget_s: 30
   # Grippers RegisterGripper may add (held in memory until the server stops).
   max_registered_grippers: 32
+  # Most grippers in one PlanRequest.tool_set. They plan one after another on one plan thread,
+  # each with its own time budget.
+  max_tool_set: 8
 
 planner:
   # Used when a request does not set them. The other planner settings are the planner's own

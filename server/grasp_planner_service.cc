@@ -32,11 +32,13 @@ grpc::ServerUnaryReactor* GraspPlannerService::Plan(grpc::CallbackServerContext*
   return PooledUnaryReactor::Start(
       service_, "Plan", call,
       [this, prepared = *std::move(plan), request, response](const std::atomic<bool>& cancel) {
-        auto reply =
-            service_->runner->Run(prepared, *request, cancel, [](const GraspCandidate&, int) {});
+        auto reply = service_->runner->Run(prepared, *request, cancel,
+                                           [](const GraspCandidate&, int, const std::string&) {});
         if (!reply.ok()) return ToGrpcStatus(reply.status());
         for (size_t i = 0; i < reply->result.grasps.size(); ++i) {
-          convert::ToProto(reply->result.grasps[i], reply->ranking[i], response->add_grasps());
+          const GraspCandidate& g = reply->result.grasps[i];
+          convert::ToProto(g, reply->ranking[i], reply->tools[static_cast<size_t>(g.tool)],
+                           response->add_grasps());
         }
         convert::ToProto(*reply, response->mutable_summary());
         return grpc::Status::OK;

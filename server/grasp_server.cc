@@ -30,7 +30,8 @@ ServerLimits Limits(const ServerConfig& c, int isf_threads) {
           .max_registered_grippers = c.limits.max_registered_grippers,
           .concurrent_plans = c.pool.concurrent_plans,
           .queue_depth = c.pool.queue_depth,
-          .isf_threads = isf_threads};
+          .isf_threads = isf_threads,
+          .max_tool_set = c.limits.max_tool_set};
 }
 
 void AddKeepalive(const KeepaliveOptions& k, grpc::ServerBuilder* builder) {

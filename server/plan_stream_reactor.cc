@@ -44,12 +44,13 @@ void PlanStreamReactor::Run() {
     started_ = true;
   }
   service_->metrics->SetQueueDepth(static_cast<double>(service_->plan_pool->queued()));
-  auto reply = service_->runner->Run(plan_, *request_, cancel_,
-                                     [this](const GraspCandidate& grasp, int index) {
-                                       v1::PlanGraspsResponse message;
-                                       convert::ToProto(grasp, index, message.mutable_candidate());
-                                       Push(std::move(message));
-                                     });
+  auto reply = service_->runner->Run(
+      plan_, *request_, cancel_,
+      [this](const GraspCandidate& grasp, int index, const std::string& gripper) {
+        v1::PlanGraspsResponse message;
+        convert::ToProto(grasp, index, gripper, message.mutable_candidate());
+        Push(std::move(message));
+      });
   PlannerReturned();
   if (!reply.ok()) {
     Complete(ToGrpcStatus(reply.status()));

@@ -140,6 +140,8 @@ absl::Status Validate(const ServerConfig& c) {
       Range(l.max_time_budget_s > 0.0, "limits.max_time_budget_s", "must be > 0"));
   FITGRASP_RETURN_IF_ERROR(
       Range(l.max_registered_grippers >= 0, "limits.max_registered_grippers", "must be >= 0"));
+  FITGRASP_RETURN_IF_ERROR(Range(l.max_tool_set >= 1 && l.max_tool_set <= 64, "limits.max_tool_set",
+                                 "must be in [1, 64]"));
   const PlannerDefaults& p = c.planner;
   FITGRASP_RETURN_IF_ERROR(Range(p.max_grasps >= 1 && p.max_grasps <= l.max_grasps,
                                  "planner.max_grasps", "must be in [1, limits.max_grasps]"));
@@ -206,7 +208,8 @@ absl::StatusOr<ServerConfig> ParseServerConfig(const std::string& yaml_text,
                        {"max_grasps", &l.max_grasps},
                        {"max_isf_runs", &l.max_isf_runs},
                        {"max_time_budget_s", &l.max_time_budget_s},
-                       {"max_registered_grippers", &l.max_registered_grippers}}));
+                       {"max_registered_grippers", &l.max_registered_grippers},
+                       {"max_tool_set", &l.max_tool_set}}));
     FITGRASP_RETURN_IF_ERROR(r.ReadSection(root, "planner",
                                            {{"max_grasps", &c.planner.max_grasps},
                                             {"max_isf_runs", &c.planner.max_isf_runs},

@@ -1,5 +1,6 @@
 #include "proto/convert/convert.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -7,6 +8,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 
 namespace fitgrasp::convert {
 namespace {
@@ -266,6 +268,7 @@ absl::StatusOr<ServicePlanRequest> RequestFromProtoWithoutCloud(const v1::PlanRe
     return shape;
   }
   out.gripper = request.gripper();
+  out.tool_set.assign(request.tool_set().begin(), request.tool_set().end());
   if (request.has_roi()) {
     auto roi = BoxFromProto(request.roi(), "roi");
     if (!roi.ok()) return roi.status();
@@ -316,6 +319,7 @@ absl::StatusOr<ServicePlanRequest> FromProto(const v1::PlanRequest& request, int
 
 void ToProto(const ServicePlanRequest& request, v1::PlanRequest* out) {
   out->set_gripper(request.gripper);
+  for (const std::string& name : request.tool_set) out->add_tool_set(name);
   ToProto(request.cloud, out->mutable_cloud());
   if (request.roi_C) ToProto(*request.roi_C, out->mutable_roi());
   if (request.bin) ToProto(*request.bin, out->mutable_bin());
@@ -339,8 +343,10 @@ void ToProto(const ServicePlanRequest& request, v1::PlanRequest* out) {
   for (const auto& [name, value] : r.by_name) (*o->mutable_by_name())[name] = value;
 }
 
-void ToProto(const GraspCandidate& g, int index, v1::GraspCandidate* out) {
+void ToProto(const GraspCandidate& g, int index, const std::string& gripper,
+             v1::GraspCandidate* out) {
   out->set_index(index);
+  out->set_gripper(gripper);
   ToProto(g.X_CG, out->mutable_x_cg());
   out->set_width(g.width);
   out->set_pregrasp_width(g.pregrasp_width);
@@ -393,6 +399,20 @@ GraspCandidate FromProto(const v1::GraspCandidate& in) {
   return g;
 }
 
+absl::StatusOr<GraspCandidate> FromProto(const v1::GraspCandidate& in,
+                                         const std::vector<std::string>& tools) {
+  GraspCandidate g = FromProto(in);
+  if (tools.empty()) return g;
+  const auto it = std::find(tools.begin(), tools.end(), in.gripper());
+  if (it == tools.end()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("grasp ", in.index(), " names gripper '", in.gripper(),
+                     "', which is not in the tool set [", absl::StrJoin(tools, ", "), "]"));
+  }
+  g.tool = static_cast<int>(it - tools.begin());
+  return g;
+}
+
 void ToProto(const PlanReply& reply, v1::PlanSummary* out) {
   const PlanResult& r = reply.result;
   out->set_request_id(reply.request_id);
@@ -412,6 +432,14 @@ void ToProto(const PlanReply& reply, v1::PlanSummary* out) {
   out->set_prepare_s(r.prepare_ms * 1e-3);
   out->set_first_grasp_s(r.first_grasp_ms < 0 ? -1.0 : r.first_grasp_ms * 1e-3);
   out->set_plan_s(r.total_ms * 1e-3);
+  for (const ToolPlanSummary& t : reply.per_gripper) {
+    v1::ToolPlanSummary* o = out->add_per_gripper();
+    o->set_gripper(t.gripper);
+    o->set_grasps(t.grasps);
+    o->set_isf_runs(t.isf_runs);
+    o->set_stop_reason(t.stop_reason);
+    o->set_plan_s(t.plan_s);
+  }
 }
 
 namespace {
@@ -435,6 +463,15 @@ PlanReply SummaryFields(const v1::PlanSummary& s) {
   r.prepare_ms = s.prepare_s() * 1e3;
   r.first_grasp_ms = s.first_grasp_s() < 0 ? -1.0 : s.first_grasp_s() * 1e3;
   r.total_ms = s.plan_s() * 1e3;
+  for (const v1::ToolPlanSummary& t : s.per_gripper()) {
+    reply.per_gripper.push_back({.gripper = t.gripper(),
+                                 .grasps = t.grasps(),
+                                 .isf_runs = t.isf_runs(),
+                                 .stop_reason = t.stop_reason(),
+                                 .plan_s = t.plan_s()});
+    reply.tools.push_back(t.gripper());
+  }
+  if (reply.tools.empty()) reply.tools = {s.gripper()};
   return reply;
 }
 
@@ -456,9 +493,15 @@ absl::StatusOr<PlanReply> FromProto(const v1::PlanSummary& summary,
   return reply;
 }
 
-PlanReply FromProto(const v1::PlanResponse& response) {
+absl::StatusOr<PlanReply> FromProto(const v1::PlanResponse& response) {
   PlanReply reply = SummaryFields(response.summary());
-  for (const v1::GraspCandidate& g : response.grasps()) reply.result.grasps.push_back(FromProto(g));
+  const std::vector<std::string> tool_set =
+      response.summary().per_gripper().empty() ? std::vector<std::string>() : reply.tools;
+  for (const v1::GraspCandidate& g : response.grasps()) {
+    absl::StatusOr<GraspCandidate> grasp = FromProto(g, tool_set);
+    if (!grasp.ok()) return grasp.status();
+    reply.result.grasps.push_back(*std::move(grasp));
+  }
   return reply;
 }
 
@@ -470,7 +513,7 @@ std::vector<int> RankingByFoundOrder(const std::vector<GraspCandidate>& found_or
     int index = -1;
     for (size_t i = 0; i < found_order.size(); ++i) {
       // The same grasp, copied: family members of one seed differ in pose (tilted, spun, slid).
-      if (found_order[i].seed_index == g.seed_index &&
+      if (found_order[i].tool == g.tool && found_order[i].seed_index == g.seed_index &&
           found_order[i].family_tilt == g.family_tilt &&
           found_order[i].family_slide == g.family_slide &&
           found_order[i].X_CG.matrix() == g.X_CG.matrix()) {
@@ -533,6 +576,7 @@ void ToProto(const ServerLimits& l, v1::ServerLimits* out) {
   out->set_concurrent_plans(l.concurrent_plans);
   out->set_queue_depth(l.queue_depth);
   out->set_isf_threads(l.isf_threads);
+  out->set_max_tool_set(l.max_tool_set);
 }
 
 ServerLimits FromProto(const v1::ServerLimits& l) {
@@ -544,7 +588,8 @@ ServerLimits FromProto(const v1::ServerLimits& l) {
           .max_registered_grippers = l.max_registered_grippers(),
           .concurrent_plans = l.concurrent_plans(),
           .queue_depth = l.queue_depth(),
-          .isf_threads = l.isf_threads()};
+          .isf_threads = l.isf_threads(),
+          .max_tool_set = l.max_tool_set()};
 }
 
 void ToProto(const ServerInfo& info, v1::ServerInfo* out) {

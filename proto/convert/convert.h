@@ -5,6 +5,7 @@
 // format allows but the types do not (byte lengths, finiteness, ordered boxes, unit quaternions);
 // the planner validates the meaning. Every error is kInvalidArgument and names the field.
 
+#include <string>
 #include <vector>
 
 #include "absl/status/status.h"
@@ -69,25 +70,35 @@ absl::StatusOr<ServicePlanRequest> RequestFromProtoWithoutCloud(const v1::PlanRe
 absl::StatusOr<ServicePlanRequest> FromProto(const v1::PlanRequest& request, int max_cloud_points);
 void ToProto(const ServicePlanRequest& request, v1::PlanRequest* out);
 
-/// `index` = position in the plan's found order.
-void ToProto(const GraspCandidate& grasp, int index, v1::GraspCandidate* out);
+/// `index` = position in the plan's found order, `gripper` = the name of the grasp's gripper.
+void ToProto(const GraspCandidate& grasp, int index, const std::string& gripper,
+             v1::GraspCandidate* out);
+/// Every field but the gripper's name (GraspCandidate::tool stays 0).
 GraspCandidate FromProto(const v1::GraspCandidate& grasp);
+/// With GraspCandidate::tool the position of `grasp.gripper` in `tools` (a tool set's names in
+/// order; empty for a one-gripper plan, then tool is 0). kInvalidArgument naming the gripper
+/// when it is not in a non-empty `tools`.
+absl::StatusOr<GraspCandidate> FromProto(const v1::GraspCandidate& grasp,
+                                         const std::vector<std::string>& tools);
 
-/// The summary of `reply` (reply.result.grasps are not copied).
+/// The summary of `reply` (reply.result.grasps are not copied; reply.per_gripper is).
 void ToProto(const PlanReply& reply, v1::PlanSummary* out);
 
 /// A reply from a summary and the grasps in found order (streaming): result.grasps become
-/// found_order ranked by summary.ranking (rank set). kInvalidArgument if the ranking names a
-/// grasp that was not received.
+/// found_order ranked by summary.ranking (rank set). `tools` is per_gripper's names, or the one
+/// gripper. kInvalidArgument if the ranking names a grasp that was not received.
 absl::StatusOr<PlanReply> FromProto(const v1::PlanSummary& summary,
                                     const std::vector<GraspCandidate>& found_order);
 
-/// A reply from the unary response: grasps already best first.
-PlanReply FromProto(const v1::PlanResponse& response);
+/// A reply from the unary response: grasps already best first, each grasp's tool set from its
+/// gripper's position in summary.per_gripper. kInvalidArgument for a grasp whose gripper is not
+/// among them.
+absl::StatusOr<PlanReply> FromProto(const v1::PlanResponse& response);
 
 /// The found-order indices of `ranked` (best first) within `found_order`, matching grasps by
-/// seed_index and pose (one seed gives one grasp per member of its fit's family: tilted, spun
-/// or slid); -1 for a grasp not in found_order.
+/// tool, seed_index and pose (one seed gives one grasp per member of its fit's family: tilted,
+/// spun or slid; each tool of a tool set numbers its own seeds); -1 for a grasp not in
+/// found_order.
 std::vector<int> RankingByFoundOrder(const std::vector<GraspCandidate>& found_order,
                                      const std::vector<GraspCandidate>& ranked);
 

@@ -1,5 +1,9 @@
 #include "proto/convert/service_types.h"
 
+#include <algorithm>
+
+#include "absl/strings/str_join.h"
+
 namespace fitgrasp {
 
 std::string_view ExplorerChoiceName(ExplorerChoice choice) {
@@ -43,6 +47,37 @@ absl::StatusOr<PlannerOptions> ApplyOverrides(PlannerOptions base, const Planner
     if (absl::Status s = ApplyPlannerOverride(name, value, &base); !s.ok()) return s;
   }
   return base;
+}
+
+PlanReply ToolSetReply(const ToolSetPlanResult& set, const std::vector<std::string>& grippers) {
+  PlanReply reply{.gripper = absl::StrJoin(grippers, ","), .tools = grippers};
+  PlanResult& r = reply.result;
+  r.grasps = set.grasps;
+  r.stop_reason = set.stop_reason;
+  r.isf_runs = set.isf_runs;
+  r.first_grasp_ms = set.first_grasp_ms;
+  r.total_ms = set.total_ms;
+  r.no_grasp_reason = set.no_grasp_reason;
+  r.prepare_ms = set.shared_prepare_ms;
+  for (size_t t = 0; t < set.per_tool.size(); ++t) {
+    const PlanResult& p = set.per_tool[t];
+    r.explorer = p.explorer;
+    for (const auto& [reason, n] : p.rejections) r.rejections[reason] += n;
+    r.duplicates += p.duplicates;
+    r.skipped_seeds += p.skipped_seeds;
+    r.input_points = p.input_points;
+    r.scene_points = std::max(r.scene_points, p.scene_points);
+    r.prepare_ms += p.prepare_ms;
+    reply.per_gripper.push_back({.gripper = t < grippers.size() ? grippers[t] : std::string(),
+                                 .grasps = static_cast<int>(p.grasps.size()),
+                                 .isf_runs = p.isf_runs,
+                                 .stop_reason = p.stop_reason,
+                                 .plan_s = p.total_ms * 1e-3});
+  }
+  for (const GraspCandidate& g : r.grasps) {
+    if (g.family_tilt != 0.0 || g.family_slide != 0.0) ++r.tilted_grasps;
+  }
+  return reply;
 }
 
 }  // namespace fitgrasp

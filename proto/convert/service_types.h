@@ -18,6 +18,7 @@
 #include "core/planning/grasp_candidate.h"
 #include "core/planning/grasp_planner.h"
 #include "core/planning/planner_overrides.h"
+#include "core/planning/tool_set_planner.h"
 
 namespace fitgrasp {
 
@@ -64,8 +65,13 @@ absl::StatusOr<PlannerOptions> ApplyOverrides(PlannerOptions base,
 
 /// One plan request to the service (fitgrasp.v1.PlanRequest).
 struct ServicePlanRequest {
-  std::string gripper = {};  ///< Gripper name; empty = the server's default gripper.
-  PointCloud cloud = {};     ///< Frame C, metres (sent as float32).
+  /// Gripper name; empty = the server's default gripper (or, with `tool_set`, none).
+  std::string gripper = {};
+  /// A tool set: when not empty, the server plans with each of these grippers in turn and ranks
+  /// all their grasps in one list (`gripper` must be empty); GraspCandidate::tool is the position
+  /// of a grasp's gripper here. At most ServerLimits::max_tool_set names, each once.
+  std::vector<std::string> tool_set = {};
+  PointCloud cloud = {};  ///< Frame C, metres (sent as float32).
   std::optional<AlignedBox> roi_C = std::nullopt;
   std::optional<BinModel> bin = std::nullopt;
   std::optional<int> max_grasps = std::nullopt;
@@ -74,16 +80,37 @@ struct ServicePlanRequest {
   PlannerOverrides overrides = {};
 };
 
+/// One gripper's plan within a tool set (fitgrasp.v1.ToolPlanSummary).
+struct ToolPlanSummary {
+  std::string gripper = {};
+  int grasps = 0;  ///< Accepted by this gripper, kept in the merged list or not.
+  int isf_runs = 0;
+  std::string stop_reason = {};  ///< As PlanResult::stop_reason.
+  double plan_s = 0.0;           ///< This gripper's own planning time, seconds.
+};
+
 /// A finished plan as the service reports it (fitgrasp.v1.PlanSummary + the grasps).
 struct PlanReply {
   std::string request_id = {};
-  std::string gripper = {};  ///< The gripper planned with.
+  std::string gripper = {};  ///< The gripper planned with; a tool set's names joined by ",".
+  /// The grippers in tool order: GraspCandidate::tool of result.grasps indexes it (one name for
+  /// a one-gripper plan).
+  std::vector<std::string> tools = {};
+  std::vector<ToolPlanSummary> per_gripper = {};  ///< A tool set's plans, in tool order.
   /// grasps best first (rank set); timings in ms from the server receiving the request.
   PlanResult result = {};
   /// result.grasps[i] is the grasp found ranking[i]-th (0-based): found-order indices best first.
   std::vector<int> ranking = {};
   double queue_wait_s = 0.0;  ///< From arrival to the start of planning.
 };
+
+/// A tool set's plan as one reply: `set.grasps` as result.grasps (best first, rank set), the
+/// tools' counts added (ISF runs, rejections, duplicates, skipped seeds), prepare_ms the shared
+/// thinning plus each tool's own preparation, scene_points the most any tool kept, and one
+/// ToolPlanSummary per tool that planned. `grippers` names the tools in order (GraspCandidate::
+/// tool indexes it); PlanReply::gripper is their names joined by ",". request_id, ranking and
+/// queue_wait_s are left for the caller.
+PlanReply ToolSetReply(const ToolSetPlanResult& set, const std::vector<std::string>& grippers);
 
 /// A gripper the server can plan with (fitgrasp.v1.GripperInfo).
 struct GripperInfo {
@@ -118,6 +145,7 @@ struct ServerLimits {
   int concurrent_plans = 0;
   int queue_depth = 0;
   int isf_threads = 0;
+  int max_tool_set = 0;  ///< Most grippers in ServicePlanRequest::tool_set.
 };
 
 /// fitgrasp.v1.ServerInfo.

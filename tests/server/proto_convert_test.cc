@@ -138,6 +138,22 @@ TEST(ProtoConvertTest, RequestRoundTripKeepsEveryField) {
   EXPECT_EQ(back->overrides.batch_size, 8);
   EXPECT_FALSE(back->overrides.max_isf_runs.has_value());
   EXPECT_EQ(back->overrides.by_name, request.overrides.by_name);
+  EXPECT_TRUE(back->tool_set.empty());
+}
+
+TEST(ProtoConvertTest, ToolSetRoundTripKeepsTheGrippersInOrder) {
+  ServicePlanRequest request;
+  request.cloud = testing::TableOnly();
+  request.tool_set = {"plate", "default", "pin"};
+  v1::PlanRequest message;
+
+  ToProto(request, &message);
+  const auto back = FromProto(message, kLimit);
+
+  ASSERT_THAT(back, IsOk());
+  EXPECT_EQ(message.tool_set_size(), 3);
+  EXPECT_EQ(back->tool_set, request.tool_set);
+  EXPECT_TRUE(back->gripper.empty());
 }
 
 TEST(ProtoConvertTest, OverridesChangeOnlyTheFieldsThatAreSet) {
@@ -182,10 +198,11 @@ TEST(ProtoConvertTest, GraspRoundTripIsExact) {
   g.family_slide = 0.012;
   v1::GraspCandidate message;
 
-  ToProto(g, 5, &message);
+  ToProto(g, 5, "pin", &message);
   const GraspCandidate back = FromProto(message);
 
   EXPECT_EQ(message.index(), 5);
+  EXPECT_EQ(message.gripper(), "pin");
   EXPECT_TRUE(back.X_CG.isApprox(g.X_CG, 1e-12));
   EXPECT_EQ(back.width, g.width);
   EXPECT_EQ(back.correspondences, g.correspondences);
@@ -225,6 +242,113 @@ TEST(ProtoConvertTest, SummaryRanksTheStreamedGrasps) {
   EXPECT_EQ(back->result.grasps[3].family_slide, 0.006);
   EXPECT_DOUBLE_EQ(back->result.first_grasp_ms, 12.5);
   EXPECT_EQ(back->request_id, "r-1");
+}
+
+TEST(ProtoConvertTest, AGraspsGripperBecomesItsPositionInTheToolSet) {
+  const std::vector<std::string> tools = {"default", "pin", "plate"};
+  v1::GraspCandidate message;
+  ToProto(GraspCandidate{}, 0, "plate", &message);
+  v1::GraspCandidate stranger = message;
+  stranger.set_gripper("vacuum_cup");
+
+  const auto in_set = FromProto(message, tools);
+  const auto one_gripper = FromProto(message, {});
+
+  ASSERT_THAT(in_set, IsOk());
+  EXPECT_EQ(in_set->tool, 2);
+  ASSERT_THAT(one_gripper, IsOk());
+  EXPECT_EQ(one_gripper->tool, 0);
+  EXPECT_THAT(FromProto(stranger, tools),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("'vacuum_cup'")));
+}
+
+// Each tool of a set numbers its own seeds: the same seed and pose of two tools are two grasps.
+TEST(ProtoConvertTest, RankingTellsTheToolsOfASetApart) {
+  std::vector<GraspCandidate> found(2);
+  found[0].seed_index = found[1].seed_index = 4;
+  found[1].tool = 1;
+
+  const std::vector<int> ranking = RankingByFoundOrder(found, {found[1], found[0]});
+
+  EXPECT_EQ(ranking, (std::vector<int>{1, 0}));
+}
+
+TEST(ProtoConvertTest, ToolSetSummaryRoundTripKeepsEachGrippersPlan) {
+  PlanReply reply;
+  reply.gripper = "flat_pad,plate";
+  reply.per_gripper = {{"flat_pad", 1, 80, "isf_budget", 0.25},
+                       {"plate", 6, 31, "max_grasps", 0.5}};
+  v1::PlanResponse response;
+  ToProto(reply, response.mutable_summary());
+  ToProto(GraspCandidate{}, 3, "plate", response.add_grasps());
+  ToProto(GraspCandidate{}, 0, "flat_pad", response.add_grasps());
+
+  const auto back = FromProto(response);
+
+  ASSERT_THAT(back, IsOk());
+  EXPECT_EQ(back->gripper, "flat_pad,plate");
+  EXPECT_EQ(back->tools, (std::vector<std::string>{"flat_pad", "plate"}));
+  ASSERT_EQ(back->per_gripper.size(), 2u);
+  EXPECT_EQ(back->per_gripper[1].gripper, "plate");
+  EXPECT_EQ(back->per_gripper[1].grasps, 6);
+  EXPECT_EQ(back->per_gripper[0].isf_runs, 80);
+  EXPECT_EQ(back->per_gripper[0].stop_reason, "isf_budget");
+  EXPECT_EQ(back->per_gripper[1].plan_s, 0.5);
+  ASSERT_EQ(back->result.grasps.size(), 2u);
+  EXPECT_EQ(back->result.grasps[0].tool, 1);
+  EXPECT_EQ(back->result.grasps[1].tool, 0);
+}
+
+TEST(ProtoConvertTest, OneGrippersReplyNamesItsOneTool) {
+  v1::PlanResponse response;
+  response.mutable_summary()->set_gripper("default");
+  ToProto(GraspCandidate{}, 0, "default", response.add_grasps());
+
+  const auto back = FromProto(response);
+
+  ASSERT_THAT(back, IsOk());
+  EXPECT_EQ(back->tools, (std::vector<std::string>{"default"}));
+  EXPECT_TRUE(back->per_gripper.empty());
+  EXPECT_EQ(back->result.grasps.at(0).tool, 0);
+}
+
+TEST(ProtoConvertTest, ToolSetReplyAddsTheToolsCounts) {
+  ToolSetPlanResult set;
+  set.per_tool.resize(2);
+  set.per_tool[0].isf_runs = 5;
+  set.per_tool[0].rejections = {{"width_limit", 2}};
+  set.per_tool[0].scene_points = 900;
+  set.per_tool[0].prepare_ms = 3.0;
+  set.per_tool[1].grasps.resize(2);
+  set.per_tool[1].rejections = {{"width_limit", 1}, {"isf:diverged", 4}};
+  set.per_tool[1].scene_points = 800;
+  set.per_tool[1].prepare_ms = 2.0;
+  set.per_tool[1].total_ms = 40.0;
+  set.shared_prepare_ms = 1.0;
+  set.grasps.resize(1);
+  set.grasps[0].family_tilt = 0.35;
+
+  const PlanReply reply = ToolSetReply(set, {"bore", "default"});
+
+  EXPECT_EQ(reply.gripper, "bore,default");
+  EXPECT_EQ(reply.result.rejections.at("width_limit"), 3);
+  EXPECT_EQ(reply.result.rejections.at("isf:diverged"), 4);
+  EXPECT_EQ(reply.result.scene_points, 900);
+  EXPECT_DOUBLE_EQ(reply.result.prepare_ms, 6.0);
+  EXPECT_EQ(reply.result.tilted_grasps, 1);
+  ASSERT_EQ(reply.per_gripper.size(), 2u);
+  EXPECT_EQ(reply.per_gripper[1].gripper, "default");
+  EXPECT_EQ(reply.per_gripper[1].grasps, 2);
+  EXPECT_DOUBLE_EQ(reply.per_gripper[1].plan_s, 0.040);
+}
+
+TEST(ProtoConvertTest, ServerLimitsCarryTheToolSetLimit) {
+  v1::ServerLimits message;
+
+  ToProto(ServerLimits{.max_tool_set = 8}, &message);
+
+  EXPECT_EQ(message.max_tool_set(), 8);
+  EXPECT_EQ(FromProto(message).max_tool_set, 8);
 }
 
 TEST(ProtoConvertTest, RankingNamingAMissingGraspIsAnError) {

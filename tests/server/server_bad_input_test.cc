@@ -6,6 +6,8 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/str_replace.h"
 #include <gmock/gmock.h>
@@ -52,6 +54,16 @@ std::string GridCloud(int n, int bad = -1, float value = 0.0f) {
   }
   if (bad >= 0) xyz[static_cast<size_t>(3 * bad + 1)] = value;
   return PackedFloats(xyz);
+}
+
+void SetTools(v1::PlanRequest* r, const std::vector<std::string>& grippers) {
+  r->clear_tool_set();
+  for (const std::string& g : grippers) r->add_tool_set(g);
+}
+
+// A mutation that makes the request a tool set of `grippers`.
+std::function<void(v1::PlanRequest*)> ToolSet(std::vector<std::string> grippers) {
+  return [grippers = std::move(grippers)](v1::PlanRequest* r) { SetTools(r, grippers); };
 }
 
 struct BadPlan {
@@ -153,6 +165,28 @@ std::vector<BadPlan> BadPlans() {
        grpc::StatusCode::INVALID_ARGUMENT, "bin.x_cb.orientation"},
       {"RcnnWithoutDetector", [](v1::PlanRequest* r) { r->set_explorer(v1::EXPLORER_RCNN); },
        grpc::StatusCode::FAILED_PRECONDITION, "needs a detector model"},
+      {"UnknownGripperInAToolSet", ToolSet({"default", "vacuum_cup"}), grpc::StatusCode::NOT_FOUND,
+       "tool_set[1] 'vacuum_cup': unknown gripper 'vacuum_cup'"},
+      {"GripperTwiceInAToolSet", ToolSet({"pin", "default", "pin"}),
+       grpc::StatusCode::INVALID_ARGUMENT, "tool_set names gripper 'pin' twice"},
+      {"GripperAndToolSet",
+       [](v1::PlanRequest* r) {
+         r->set_gripper("default");
+         SetTools(r, {"pin", "plate"});
+       },
+       grpc::StatusCode::INVALID_ARGUMENT,
+       "PlanRequest.gripper 'default' and tool_set [pin, plate] are both set"},
+      {"ToolSetOverTheLimit",
+       ToolSet({"default", "pin", "plate", "bore", "flat_pad", "thin_pad", "a", "b", "c"}),
+       grpc::StatusCode::INVALID_ARGUMENT, "tool_set names 9 grippers; this server's limit is 8"},
+      {"EmptyNameInAToolSet", ToolSet({"default", ""}), grpc::StatusCode::INVALID_ARGUMENT,
+       "tool_set[1] is empty"},
+      {"BadPlannerSettingInAToolSet",
+       [](v1::PlanRequest* r) {
+         SetTools(r, {"default", "pin"});
+         r->mutable_overrides()->set_min_finger_coverage(2.0);
+       },
+       grpc::StatusCode::INVALID_ARGUMENT, "tool_set[0] 'default': planner settings"},
   };
 }
 

@@ -47,7 +47,7 @@ TEST(ServerConfigTest, ShippedConfigLoadsAndStatesTheDefaults) {
 TEST(ServerConfigTest, ReadsEverySection) {
   const std::string yaml =
       "listen: 0.0.0.0:6000\nmetrics: {listen: ''}\npool: {concurrent_plans: 3, queue_depth: 5}\n"
-      "limits: {max_cloud_points: 1000}\nplanner: {explorer: baseline, seed: 9}\n"
+      "limits: {max_cloud_points: 1000, max_tool_set: 3}\nplanner: {explorer: baseline, seed: 9}\n"
       "grippers: {folder: /tmp, default: ''}\nkeepalive: {time_ms: 5000}\n"
       "drain: {health_grace_s: 0}\nlogging: {level: warn}\n";
 
@@ -58,6 +58,7 @@ TEST(ServerConfigTest, ReadsEverySection) {
   EXPECT_TRUE(c->metrics_listen.empty());
   EXPECT_EQ(c->pool.queue_depth, 5);
   EXPECT_EQ(c->limits.max_cloud_points, 1000);
+  EXPECT_EQ(c->limits.max_tool_set, 3);
   EXPECT_EQ(c->planner.explorer, ExplorerChoice::kBaseline);
   EXPECT_EQ(c->planner.seed, 9u);
   EXPECT_EQ(c->gripper_folder, "/tmp");
@@ -88,6 +89,8 @@ TEST(ServerConfigTest, OutOfRangeValuesAreNamed) {
   EXPECT_THAT(
       ParseServerConfig("limits: {max_receive_message_bytes: 1000}", "t", "/"),
       StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("limits.max_receive_message_bytes")));
+  EXPECT_THAT(ParseServerConfig("limits: {max_tool_set: 0}", "t", "/"),
+              StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("limits.max_tool_set")));
   EXPECT_THAT(ParseServerConfig("planner: {explorer: magic}", "t", "/"),
               StatusIs(absl::StatusCode::kInvalidArgument, HasSubstr("planner.explorer")));
   EXPECT_THAT(ParseServerConfig("detector: {model: x.onnx}", "t", "/"),

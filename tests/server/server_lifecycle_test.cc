@@ -153,7 +153,8 @@ TEST(ServerLifecycleTest, ServerInfoReportsVersionsLimitsGrippersAndTheEmptyDete
   EXPECT_EQ(info->limits.queue_depth, 3);
   EXPECT_EQ(info->limits.max_cloud_points, 250'000);
   EXPECT_GE(info->limits.max_receive_message_bytes, 12 * 250'000);
-  ASSERT_EQ(info->grippers.size(), 6u);  // The six shipped grippers/ folders.
+  EXPECT_EQ(info->limits.max_tool_set, 8);  // limits.max_tool_set, unset in the test config.
+  ASSERT_EQ(info->grippers.size(), 6u);     // The six shipped grippers/ folders.
   EXPECT_EQ(info->grippers[0].sha256.size(), 64u);
   EXPECT_EQ(info->default_gripper, "default");
   ASSERT_EQ(info->models.size(), 1u);
