@@ -70,7 +70,12 @@ std::optional<GraspCandidate> PlanStream::Next() {
   v1::PlanGraspsResponse message;
   while (reader_->Read(&message)) {
     if (message.has_candidate()) {
-      found_.push_back(convert::FromProto(message.candidate()));
+      absl::StatusOr<GraspCandidate> grasp = convert::FromProto(message.candidate(), tool_set_);
+      if (!grasp.ok()) {
+        if (decode_error_.ok()) decode_error_ = grasp.status();
+        continue;
+      }
+      found_.push_back(*std::move(grasp));
       return found_.back();
     }
     if (message.has_summary()) summary_ = std::make_unique<v1::PlanGraspsResponse>(message);
@@ -87,6 +92,7 @@ absl::StatusOr<PlanReply> PlanStream::Finish() {
   const grpc::Status status = reader_->Finish();
   request_id_ = TrailingRequestId(*context_);
   if (!status.ok()) return FromGrpcStatus(status);
+  if (!decode_error_.ok()) return decode_error_;
   if (summary_ == nullptr) {
     return absl::InternalError("the plan stream ended without its summary message");
   }
@@ -159,6 +165,7 @@ std::unique_ptr<PlanStream> GraspClient::StartPlanGrasps(const ServicePlanReques
   v1::PlanRequest message;
   convert::ToProto(request, &message);
   std::unique_ptr<PlanStream> stream(new PlanStream());
+  stream->tool_set_ = request.tool_set;
   stream->context_ = NewContext(call);
   stream->reader_ = stub_->PlanGrasps(stream->context_.get(), message);
   return stream;

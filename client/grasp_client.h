@@ -7,6 +7,11 @@
 //   auto reply = client->PlanGrasps({.cloud = cloud}, [](const fitgrasp::GraspCandidate& g) {
 //     std::printf("width %.1f mm, score %.3f\n", g.width * 1e3, g.score);
 //   });
+//
+// Tool sets: a request with `tool_set = {"default", "pin"}` plans with both grippers and ranks
+// their grasps in one list; each grasp's GraspCandidate::tool is the position of its gripper in
+// the request's tool_set, and PlanReply::tools names them (reply.tools[g.tool]). A one-gripper
+// plan has tool 0 and tools = {its gripper}.
 
 #include <functional>
 #include <map>
@@ -66,10 +71,12 @@ class PlanStream {
   PlanStream(const PlanStream&) = delete;
   PlanStream& operator=(const PlanStream&) = delete;
 
-  /// Waits for the next grasp (found order, rank -1); nullopt once the stream has ended.
+  /// Waits for the next grasp (found order, rank -1, tool its gripper's position in the
+  /// request's tool_set); nullopt once the stream has ended.
   std::optional<GraspCandidate> Next();
   /// Reads to the end and returns the reply (grasps ranked best first) or the call's status
-  /// (the server's code and message). Call once.
+  /// (the server's code and message; kInvalidArgument when the server sent a grasp of a gripper
+  /// outside the tool set). Call once.
   absl::StatusOr<PlanReply> Finish();
   /// Cancels the call (from any thread); the server stops planning within one ISF batch.
   void Cancel();
@@ -82,7 +89,9 @@ class PlanStream {
 
   std::unique_ptr<grpc::ClientContext> context_;
   std::unique_ptr<grpc::ClientReader<v1::PlanGraspsResponse>> reader_;
+  std::vector<std::string> tool_set_;  // The request's, to give each grasp its tool index.
   std::vector<GraspCandidate> found_;
+  absl::Status decode_error_;  // The first grasp that named a gripper outside tool_set_.
   std::unique_ptr<v1::PlanGraspsResponse> summary_;
   bool ended_ = false;
   bool finished_ = false;

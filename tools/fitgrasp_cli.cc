@@ -18,6 +18,7 @@
 #include <thread>
 
 #include "absl/strings/numbers.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -255,18 +256,22 @@ nlohmann::json SeedOutcomeJson(const SeedOutcome& o, const std::string& gripper)
 }
 
 // `plan --server`: the same request on a running fitgrasp-server, with the gripper of the same
-// name, streamed through the client library; the grasps come back ranked best first.
-absl::StatusOr<PlanResult> PlanOnServer(const PlanArgs& args, const std::string& gripper,
-                                        const PlanRequest& request, const GraspCallback& on_grasp) {
+// name (several: the server's tool set of those names, GraspCandidate::tool their position),
+// streamed through the client library; the grasps come back ranked best first.
+absl::StatusOr<PlanReply> PlanOnServer(const PlanArgs& args,
+                                       const std::vector<std::string>& grippers,
+                                       const PlanRequest& request, const GraspCallback& on_grasp) {
   auto client = client::GraspClient::Create({.target = args.server});
   if (!client.ok()) return client.status();
-  ServicePlanRequest remote{.gripper = gripper,
-                            .cloud = request.cloud,
-                            .roi_C = request.roi_C,
-                            .bin = request.bin,
-                            .max_grasps = request.options.max_grasps,
-                            .explorer = ExplorerChoice::kBaseline,
-                            .seed = request.seed};
+  ServicePlanRequest remote{
+      .gripper = grippers.size() == 1 ? grippers.front() : std::string(),
+      .tool_set = grippers.size() == 1 ? std::vector<std::string>() : grippers,
+      .cloud = request.cloud,
+      .roi_C = request.roi_C,
+      .bin = request.bin,
+      .max_grasps = request.options.max_grasps,
+      .explorer = ExplorerChoice::kBaseline,
+      .seed = request.seed};
   remote.overrides.max_isf_runs = request.options.max_isf_runs;
   remote.overrides.time_budget_s = request.options.time_budget_s;
   for (const std::string& assignment : args.overrides) {  // Checked in-process already.
@@ -279,10 +284,10 @@ absl::StatusOr<PlanResult> PlanOnServer(const PlanArgs& args, const std::string&
     remote.overrides.by_name[assignment.substr(0, eq)] = value;
   }
   if (!args.quiet) std::fprintf(stderr, "fitgrasp: planning on server %s\n", args.server.c_str());
-  auto reply =
-      (*client)->PlanGrasps(remote, on_grasp, {.timeout_s = request.options.time_budget_s + 60.0});
-  if (!reply.ok()) return reply.status();
-  return std::move(reply->result);
+  // Each gripper of a tool set plans with its own time budget, one after another.
+  const double timeout_s =
+      static_cast<double>(grippers.size()) * request.options.time_budget_s + 60.0;
+  return (*client)->PlanGrasps(remote, on_grasp, {.timeout_s = timeout_s});
 }
 
 // The planner options for `gripper`: its YAML's planner defaults, then the command line's.
@@ -296,31 +301,6 @@ absl::StatusOr<PlannerOptions> OptionsFor(const GripperModel& gripper, const Pla
     if (absl::Status s = ApplyPlannerOverride(assignment, &options); !s.ok()) return s;
   }
   return options;
-}
-
-// A tool set's plan as one PlanResult for printing: the merged grasps, the tools' counts added.
-PlanResult Combined(const ToolSetPlanResult& set) {
-  PlanResult r;
-  r.grasps = set.grasps;
-  r.stop_reason = set.stop_reason;
-  r.isf_runs = set.isf_runs;
-  r.first_grasp_ms = set.first_grasp_ms;
-  r.total_ms = set.total_ms;
-  r.no_grasp_reason = set.no_grasp_reason;
-  r.prepare_ms = set.shared_prepare_ms;
-  for (const PlanResult& t : set.per_tool) {
-    r.explorer = t.explorer;
-    for (const auto& [reason, n] : t.rejections) r.rejections[reason] += n;
-    r.duplicates += t.duplicates;
-    r.skipped_seeds += t.skipped_seeds;
-    r.input_points = t.input_points;
-    r.scene_points = std::max(r.scene_points, t.scene_points);
-    r.prepare_ms += t.prepare_ms;
-  }
-  for (const GraspCandidate& g : r.grasps) {
-    if (g.family_tilt != 0.0 || g.family_slide != 0.0) ++r.tilted_grasps;
-  }
-  return r;
 }
 
 int RunPlan(const PlanArgs& args) {
@@ -351,10 +331,6 @@ int RunPlan(const PlanArgs& args) {
   if (args.explorer != "baseline") {
     return Fail(absl::InvalidArgumentError(
         absl::StrCat("unknown explorer '", args.explorer, "' (this build has: baseline)")));
-  }
-  if (tool_set && !args.server.empty()) {
-    return Fail(absl::InvalidArgumentError(
-        "several --gripper (a tool set) plan in-process; --server takes one gripper"));
   }
   PlanRequest request;
   std::string cloud_path = args.cloud;
@@ -408,9 +384,9 @@ int RunPlan(const PlanArgs& args) {
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   ThreadPool pool(threads);
   const GraspPlanner planner(&pool);
-  std::string names;
-  for (const GripperModel& g : grippers)
-    absl::StrAppend(&names, names.empty() ? "" : ", ", g.name());
+  std::vector<std::string> gripper_names;
+  for (const GripperModel& g : grippers) gripper_names.push_back(g.name());
+  const std::string names = absl::StrJoin(gripper_names, ", ");
   if (!args.quiet) {
     std::fprintf(stderr, "fitgrasp: planning on %s (%d points%s) with %s '%s', %d threads\n",
                  cloud_path.c_str(), request.cloud.size(), request.bin ? ", bin model" : "",
@@ -427,15 +403,22 @@ int RunPlan(const PlanArgs& args) {
     }
   };
   absl::StatusOr<PlanResult> result;
-  std::optional<ToolSetPlanResult> set;
-  if (tool_set) {
+  std::optional<ToolSetPlanResult> set;      // An in-process tool set's plans, for --trace.
+  std::vector<ToolPlanSummary> per_gripper;  // A tool set's plans, in the tools' order.
+  if (!args.server.empty()) {
+    auto reply = PlanOnServer(args, gripper_names, request, on_grasp);
+    if (!reply.ok()) return Fail(reply.status());
+    result = std::move(reply->result);
+    per_gripper = std::move(reply->per_gripper);
+  } else if (tool_set) {
     auto planned = PlanWithToolSet(planner, tools, request, on_grasp);
     if (!planned.ok()) return Fail(planned.status());
     set = *std::move(planned);
-    result = Combined(*set);
+    PlanReply merged = ToolSetReply(*set, gripper_names);
+    result = std::move(merged.result);
+    per_gripper = std::move(merged.per_gripper);
   } else {
-    result = args.server.empty() ? planner.Plan(*gripper, volumes.front(), request, on_grasp)
-                                 : PlanOnServer(args, gripper->name(), request, on_grasp);
+    result = planner.Plan(*gripper, volumes.front(), request, on_grasp);
   }
   if (!result.ok()) return Fail(result.status());
   if (!args.trace.empty()) {
@@ -493,21 +476,21 @@ int RunPlan(const PlanArgs& args) {
                                 {"first_grasp_ms", result->first_grasp_ms},
                                 {"plan_ms", result->total_ms},
                                 {"total_ms", total_ms}}}};
-    if (set) {
-      nlohmann::json per_gripper = nlohmann::json::array();
-      for (size_t t = 0; t < set->per_tool.size(); ++t) {
-        const PlanResult& p = set->per_tool[t];
-        per_gripper.push_back({{"gripper", models[t]->name()},
-                               {"grasps", p.grasps.size()},
-                               {"kept", std::count_if(result->grasps.begin(), result->grasps.end(),
-                                                      [t](const GraspCandidate& g) {
-                                                        return g.tool == static_cast<int>(t);
-                                                      })},
-                               {"isf_runs", p.isf_runs},
-                               {"stop_reason", p.stop_reason},
-                               {"plan_ms", p.total_ms}});
+    if (tool_set) {
+      nlohmann::json per_tool = nlohmann::json::array();
+      for (size_t t = 0; t < per_gripper.size(); ++t) {
+        const ToolPlanSummary& p = per_gripper[t];
+        per_tool.push_back({{"gripper", p.gripper},
+                            {"grasps", p.grasps},
+                            {"kept", std::count_if(result->grasps.begin(), result->grasps.end(),
+                                                   [t](const GraspCandidate& g) {
+                                                     return g.tool == static_cast<int>(t);
+                                                   })},
+                            {"isf_runs", p.isf_runs},
+                            {"stop_reason", p.stop_reason},
+                            {"plan_ms", p.plan_s * 1e3}});
       }
-      summary["summary"]["per_gripper"] = per_gripper;
+      summary["summary"]["per_gripper"] = per_tool;
     }
     if (const ScenePreparationTimes& t = result->prepare_times; t.total_ms > 0.0) {
       // In-process plans only: the server's summary carries the total.
@@ -534,13 +517,9 @@ int RunPlan(const PlanArgs& args) {
         g.family_slide * 1e3, tool_set ? "  " : "",
         tool_set ? models[static_cast<size_t>(g.tool)]->name().c_str() : "");
   }
-  if (set) {
-    for (size_t t = 0; t < set->per_tool.size(); ++t) {
-      const PlanResult& p = set->per_tool[t];
-      std::printf("gripper %-10s %2zu grasps, %3d ISF runs, %6.1f ms, stop: %s\n",
-                  models[t]->name().c_str(), p.grasps.size(), p.isf_runs, p.total_ms,
-                  p.stop_reason.c_str());
-    }
+  for (const ToolPlanSummary& p : per_gripper) {
+    std::printf("gripper %-10s %2d grasps, %3d ISF runs, %6.1f ms, stop: %s\n", p.gripper.c_str(),
+                p.grasps, p.isf_runs, p.plan_s * 1e3, p.stop_reason.c_str());
   }
   std::printf(
       "%zu grasps (%d family members: tilted, spun or slid; %s explorer, %d ISF runs, %d "
@@ -632,7 +611,8 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
   plan_cmd->add_option("--server", plan.server,
                        "Plan on a running fitgrasp-server (HOST:PORT) instead of in-process; "
-                       "--gripper names the server's gripper by the name in its YAML");
+                       "--gripper names the server's gripper by the name in its YAML (several: "
+                       "the server plans them as a tool set)");
   CLI11_PARSE(app, argc, argv);
   if (fit_cmd->parsed()) return fitgrasp::RunFit(fit);
   if (plan_cmd->parsed() && list_options) {

@@ -7,6 +7,9 @@
 
 #include <chrono>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/str_split.h"
 #include <gmock/gmock.h>
@@ -167,28 +170,34 @@ TEST_F(GraspClientServerTest, ListsTheServersGrippers) {
   EXPECT_NEAR((*grippers)[1].min_width, 0.010, 1e-12);
 }
 
-// `fitgrasp plan --server` prints what the in-process `fitgrasp plan` prints, timings aside.
-TEST_F(GraspClientServerTest, CliPlansThroughTheServerWithTheSameOutput) {
-  const std::string cloud = (std::filesystem::temp_directory_path() /
-                             ("fitgrasp-cli-" + std::to_string(getpid()) + ".pcd"))
-                                .string();
-  ASSERT_THAT(SavePointCloudPcd(cloud, testing::ShaftOnTable()), IsOk());
-  const std::vector<std::string> args = {
-      "plan", "--cloud",        cloud, "--json",        "--quiet", "--seed", "5", "--max-grasps",
-      "4",    "--max-isf-runs", "80",  "--time-budget", "30"};
-  std::vector<std::string> remote_args = args;
-  remote_args.insert(remote_args.end(), {"--server", server().address()});
+// `fitgrasp plan --json --quiet ARGS` on `cloud`, in-process and through `server`.
+struct CliRuns {
+  testing::CommandResult local;
+  testing::CommandResult remote;
+};
 
-  const auto local = testing::RunCommand(testing::CliBinary(), args, 120.0);
-  const auto remote = testing::RunCommand(testing::CliBinary(), remote_args, 120.0);
-  std::filesystem::remove(cloud);
+CliRuns RunCliBothWays(const PointCloud& cloud, const std::vector<std::string>& args,
+                       const std::string& server) {
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("fitgrasp-cli-" + std::to_string(getpid()) + ".pcd"))
+                               .string();
+  EXPECT_THAT(SavePointCloudPcd(path, cloud), IsOk());
+  std::vector<std::string> local = {"plan", "--cloud", path, "--json", "--quiet"};
+  local.insert(local.end(), args.begin(), args.end());
+  std::vector<std::string> remote = local;
+  remote.insert(remote.end(), {"--server", server});
+  CliRuns runs{testing::RunCommand(testing::CliBinary(), local, 120.0),
+               testing::RunCommand(testing::CliBinary(), remote, 120.0)};
+  std::filesystem::remove(path);
+  return runs;
+}
 
-  ASSERT_EQ(local.exit_code, 0) << local.output;
-  ASSERT_EQ(remote.exit_code, 0) << remote.output;
-  const std::vector<std::string> a = absl::StrSplit(local.output, '\n', absl::SkipEmpty());
-  const std::vector<std::string> b = absl::StrSplit(remote.output, '\n', absl::SkipEmpty());
-  ASSERT_EQ(a.size(), b.size()) << local.output << "\n---\n" << remote.output;
-  ASSERT_GE(a.size(), 2u);
+// The same grasp lines, timings aside; the two summaries (the last lines), parsed.
+std::pair<nlohmann::json, nlohmann::json> ExpectSameGraspLines(const CliRuns& runs) {
+  const std::vector<std::string> a = absl::StrSplit(runs.local.output, '\n', absl::SkipEmpty());
+  const std::vector<std::string> b = absl::StrSplit(runs.remote.output, '\n', absl::SkipEmpty());
+  EXPECT_EQ(a.size(), b.size()) << runs.local.output << "\n---\n" << runs.remote.output;
+  if (a.size() != b.size() || a.size() < 2) return {};
   for (size_t i = 0; i + 1 < a.size(); ++i) {
     nlohmann::json x = nlohmann::json::parse(a[i]);
     nlohmann::json y = nlohmann::json::parse(b[i]);
@@ -196,11 +205,48 @@ TEST_F(GraspClientServerTest, CliPlansThroughTheServerWithTheSameOutput) {
     y.erase("found_after_ms");
     ExpectJsonNear(x, y, "grasp " + std::to_string(i));
   }
-  const nlohmann::json x = nlohmann::json::parse(a.back())["summary"];
-  const nlohmann::json y = nlohmann::json::parse(b.back())["summary"];
+  return {nlohmann::json::parse(a.back())["summary"], nlohmann::json::parse(b.back())["summary"]};
+}
+
+// `fitgrasp plan --server` prints what the in-process `fitgrasp plan` prints, timings aside.
+TEST_F(GraspClientServerTest, CliPlansThroughTheServerWithTheSameOutput) {
+  const CliRuns runs = RunCliBothWays(
+      testing::ShaftOnTable(),
+      {"--seed", "5", "--max-grasps", "4", "--max-isf-runs", "80", "--time-budget", "30"},
+      server().address());
+
+  ASSERT_EQ(runs.local.exit_code, 0) << runs.local.output;
+  ASSERT_EQ(runs.remote.exit_code, 0) << runs.remote.output;
+  const auto [x, y] = ExpectSameGraspLines(runs);
+  ASSERT_TRUE(x.is_object()) << runs.local.output;
   for (const char* key : {"grasps", "tilted_grasps", "explorer", "isf_runs", "duplicates",
                           "rejections", "stop_reason", "input_points", "scene_points"}) {
     EXPECT_EQ(x[key], y[key]) << key;
+  }
+}
+
+// Several --gripper with --server: the server's tool set, each grasp line naming its gripper and
+// the summary each gripper's plan, as the in-process tool set prints them.
+TEST_F(GraspClientServerTest, CliPlansAToolSetThroughTheServerWithTheSameOutput) {
+  const CliRuns runs = RunCliBothWays(testing::FlatBarOnTable(),
+                                      {"--gripper", "flat_pad,plate", "--seed", "4", "--max-grasps",
+                                       "8", "--max-isf-runs", "80", "--time-budget", "30"},
+                                      server().address());
+
+  ASSERT_EQ(runs.local.exit_code, 0) << runs.local.output;
+  ASSERT_EQ(runs.remote.exit_code, 0) << runs.remote.output;
+  const auto [x, y] = ExpectSameGraspLines(runs);
+  ASSERT_TRUE(x.is_object()) << runs.local.output;
+  EXPECT_THAT(runs.remote.output, HasSubstr(R"("gripper":"plate")"));
+  for (const char* key : {"grasps", "tilted_grasps", "explorer", "isf_runs", "duplicates",
+                          "rejections", "stop_reason", "input_points", "scene_points"}) {
+    EXPECT_EQ(x[key], y[key]) << key;
+  }
+  ASSERT_EQ(y["per_gripper"].size(), 2u) << runs.remote.output;
+  for (size_t t = 0; t < 2; ++t) {
+    for (const char* key : {"gripper", "grasps", "kept", "isf_runs", "stop_reason"}) {
+      EXPECT_EQ(x["per_gripper"][t][key], y["per_gripper"][t][key]) << t << "." << key;
+    }
   }
 }
 

@@ -5,15 +5,22 @@
 
 #include <atomic>
 #include <chrono>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include <gmock/gmock.h>
+#include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
 #include "client/grasp_client.h"
+#include "core/gripper/gripper_yaml.h"
 #include "core/planning/grasp_planner.h"
 #include "core/planning/planner_overrides.h"
+#include "core/planning/tool_set_planner.h"
 #include "proto/convert/convert.h"
 #include "tests/server/server_process.h"
 #include "tests/testing/status_matchers.h"
@@ -37,6 +44,55 @@ ServicePlanRequest ShaftRequest(uint64_t seed = 7) {
   request.overrides.max_isf_runs = 120;
   request.overrides.time_budget_s = 60.0;
   return request;
+}
+
+// A 6 mm flat bar that the plate pads hold and the flat pads hardly: a tool set of the two
+// finds grasps of both (ToolSetPlannerTest.MergesEachGrippersGraspsIntoOneRankedList).
+ServicePlanRequest ToolSetRequest() {
+  ServicePlanRequest request = ShaftRequest(4);
+  request.cloud = testing::FlatBarOnTable();
+  request.tool_set = {"flat_pad", "plate"};
+  request.max_grasps = 8;
+  request.overrides.max_isf_runs = 80;
+  return request;
+}
+
+// A shipped gripper as the server loads it from grippers/, with its collision volume.
+struct ShippedGripper {
+  GripperModel model;
+  std::optional<GripperCollisionVolume> volume;  // Points into `model`: built where it stays.
+};
+
+// `request` planned in-process as the server plans a tool set: each gripper with its YAML's
+// planner defaults, then the request's overrides; the grasps found go to `found`.
+absl::StatusOr<ToolSetPlanResult> PlanToolSetInProcess(const ServicePlanRequest& request,
+                                                       std::vector<GraspCandidate>* found) {
+  std::vector<std::unique_ptr<ShippedGripper>> grippers;
+  std::vector<Tool> tools;
+  for (const std::string& name : request.tool_set) {
+    auto model = LoadGripper(testing::SourcePath("grippers/" + name + "/gripper.yaml"));
+    if (!model.ok()) return model.status();
+    grippers.push_back(std::make_unique<ShippedGripper>(ShippedGripper{*std::move(model), {}}));
+    auto volume = GripperCollisionVolume::Create(grippers.back()->model);
+    if (!volume.ok()) return volume.status();
+    grippers.back()->volume.emplace(*std::move(volume));
+    PlannerOptions base;
+    if (absl::Status s = ApplyGripperPlannerDefaults(grippers.back()->model.spec(), &base);
+        !s.ok()) {
+      return s;
+    }
+    auto options = ApplyOverrides(base, request.overrides, request.max_grasps);
+    if (!options.ok()) return options.status();
+    tools.push_back({.gripper = &grippers.back()->model,
+                     .collision = &*grippers.back()->volume,
+                     .options = *options});
+  }
+  PlanRequest local{.cloud = convert::RoundToWirePrecision(request.cloud),
+                    .seed = *request.seed,
+                    .options = tools.front().options};
+  ThreadPool pool(2);
+  return PlanWithToolSet(GraspPlanner(&pool), tools, local,
+                         [&](const GraspCandidate& g) { found->push_back(g); });
 }
 
 // A plan that runs until its time budget unless cancelled.
@@ -157,6 +213,86 @@ TEST_F(ServerPlanTest, StreamedOrderMatchesTheInProcessPlanner) {
   }
   EXPECT_EQ(reply->result.isf_runs, in_process->isf_runs);
   EXPECT_EQ(reply->result.stop_reason, in_process->stop_reason);
+}
+
+TEST_F(ServerPlanTest, ToolSetPlanMatchesPlanWithToolSetInProcess) {
+  const ServicePlanRequest request = ToolSetRequest();
+  std::vector<GraspCandidate> expected;
+  const auto in_process = PlanToolSetInProcess(request, &expected);
+  ASSERT_THAT(in_process, IsOk());
+  std::vector<GraspCandidate> streamed;
+
+  const auto reply =
+      client_->PlanGrasps(request, [&](const GraspCandidate& g) { streamed.push_back(g); });
+
+  ASSERT_THAT(reply, IsOk());
+  EXPECT_EQ(reply->gripper, "flat_pad,plate");
+  EXPECT_EQ(reply->tools, request.tool_set);
+  ASSERT_EQ(streamed.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(streamed[i].tool, expected[i].tool) << "grasp " << i;
+    EXPECT_EQ(streamed[i].seed_index, expected[i].seed_index) << "grasp " << i;
+    EXPECT_TRUE(streamed[i].X_CG.isApprox(expected[i].X_CG, 1e-9)) << "grasp " << i;
+  }
+  const std::vector<GraspCandidate>& ranked = in_process->grasps;
+  ASSERT_EQ(reply->result.grasps.size(), ranked.size());
+  std::set<int> tools_kept;
+  for (size_t i = 0; i < ranked.size(); ++i) {
+    const GraspCandidate& g = reply->result.grasps[i];
+    EXPECT_EQ(g.tool, ranked[i].tool) << "rank " << i;
+    EXPECT_TRUE(g.X_CG.isApprox(ranked[i].X_CG, 1e-9)) << "rank " << i;
+    EXPECT_DOUBLE_EQ(g.width, ranked[i].width) << "rank " << i;
+    tools_kept.insert(g.tool);
+  }
+  EXPECT_EQ(tools_kept.size(), 2u) << "the scene should give grasps of both grippers";
+  EXPECT_EQ(reply->result.stop_reason, in_process->stop_reason);
+  EXPECT_EQ(reply->result.isf_runs, in_process->isf_runs);
+  ASSERT_EQ(reply->per_gripper.size(), 2u);
+  for (size_t t = 0; t < 2; ++t) {
+    EXPECT_EQ(reply->per_gripper[t].gripper, request.tool_set[t]);
+    EXPECT_EQ(reply->per_gripper[t].grasps,
+              static_cast<int>(in_process->per_tool[t].grasps.size()));
+    EXPECT_EQ(reply->per_gripper[t].stop_reason, in_process->per_tool[t].stop_reason);
+  }
+}
+
+TEST_F(ServerPlanTest, UnaryToolSetPlanReturnsTheStreamedRanking) {
+  const auto streamed = client_->PlanGrasps(ToolSetRequest(), {});
+  const auto unary = client_->Plan(ToolSetRequest());
+
+  ASSERT_THAT(streamed, IsOk());
+  ASSERT_THAT(unary, IsOk());
+  EXPECT_EQ(unary->ranking, streamed->ranking);
+  ASSERT_EQ(unary->result.grasps.size(), streamed->result.grasps.size());
+  for (size_t i = 0; i < unary->result.grasps.size(); ++i) {
+    EXPECT_EQ(unary->result.grasps[i].tool, streamed->result.grasps[i].tool);
+    EXPECT_EQ(unary->result.grasps[i].rank, static_cast<int>(i));
+  }
+}
+
+// Read as raw messages, so the client's own mapping of names to tools hides nothing.
+TEST_F(ServerPlanTest, EveryStreamedGraspNamesItsGripper) {
+  const auto stub = v1::GraspPlanner::NewStub(
+      grpc::CreateChannel(server().address(), grpc::InsecureChannelCredentials()));
+  for (const bool tool_set : {false, true}) {
+    v1::PlanRequest request;
+    convert::ToProto(tool_set ? ToolSetRequest() : ShaftRequest(), &request);
+    grpc::ClientContext context;
+    const auto reader = stub->PlanGrasps(&context, request);
+    std::multiset<std::string> grippers;
+    v1::PlanGraspsResponse message;
+
+    while (reader->Read(&message)) {
+      if (message.has_candidate()) grippers.insert(message.candidate().gripper());
+    }
+
+    ASSERT_TRUE(reader->Finish().ok());
+    const std::set<std::string> expected =
+        tool_set ? std::set<std::string>{"flat_pad", "plate"} : std::set<std::string>{"default"};
+    EXPECT_EQ(std::set<std::string>(grippers.begin(), grippers.end()), expected);
+    EXPECT_EQ(message.summary().gripper(), tool_set ? "flat_pad,plate" : "default");
+    EXPECT_EQ(message.summary().per_gripper_size(), tool_set ? 2 : 0);
+  }
 }
 
 TEST_F(ServerPlanTest, UnaryPlanReturnsTheStreamedGraspsRanked) {
