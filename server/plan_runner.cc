@@ -173,13 +173,15 @@ absl::StatusOr<PlanReply> PlanRunner::Run(const PreparedPlan& plan, const v1::Pl
                        .options = t.options});
     }
     auto set = PlanWithToolSet(planner_, tools, core, sink, control);
-    if (set.ok()) planned = ToolSetReply(*set, names);
-    if (!set.ok()) planned = set.status();
+    planned = set.ok() ? absl::StatusOr<PlanReply>(ToolSetReply(*set, names)) : set.status();
   } else {
     const LoadedGripper& gripper = *plan.tools.front().gripper;
     auto result = planner_.Plan(gripper.model(), gripper.volume(), core, sink, control);
-    if (result.ok()) planned = PlanReply{.gripper = grippers, .tools = names, .result = *result};
-    if (!result.ok()) planned = result.status();
+    if (!result.ok()) {
+      planned = result.status();
+    } else {
+      planned = PlanReply{.gripper = grippers, .tools = names, .result = *std::move(result)};
+    }
   }
   if (!planned.ok()) {
     spdlog::info("[{}] plan failed: {}", plan.request_id, planned.status().ToString());
