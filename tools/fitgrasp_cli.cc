@@ -240,6 +240,7 @@ nlohmann::json SeedOutcomeJson(const SeedOutcome& o, const std::string& gripper)
                         {"width", o.seed.width}}},
                       {"verdict", o.verdict},
                       {"family_accepted", o.family_accepted}};
+  if (!o.detail.empty()) j["detail"] = o.detail;
   if (o.fitted) {
     const GraspCandidate& g = o.fit;
     const Eigen::Quaterniond q(g.X_CG.linear());

@@ -25,6 +25,7 @@ double Ms(Clock::time_point a, Clock::time_point b) {
 struct SeedEvaluation {
   bool accepted = false;
   std::string reason;
+  std::string detail;  // ISF's reason text (SeedOutcome::detail).
   double regret = 1.0;
   GraspCandidate grasp;
 };
@@ -88,8 +89,10 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
     seating.noise = scene.floor_noise();
     fit = SeatFingers(gripper, scene.pyramid(), *fit, o.isf, seating);
   }
+  if (fit.ok()) e.detail = fit->reason;
   if (!fit.ok() || !fit->ok()) {
     e.reason = fit.ok() ? absl::StrCat("isf:", IsfOutcomeName(fit->outcome)) : "isf:error";
+    if (!fit.ok()) e.detail = std::string(fit.status().message());
     e.regret = 1.0;
     return e;
   }
@@ -588,6 +591,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
         outcome_of[i] = result.seed_outcomes.size();
         result.seed_outcomes.push_back({.seed = seeds[i],
                                         .verdict = std::move(verdict),
+                                        .detail = e.detail,
                                         .fitted = e.reason.rfind("isf:", 0) != 0,
                                         .fit = e.grasp});
       }

@@ -154,8 +154,12 @@ struct PlanRequest {
 
 /// What became of one ISF run (PlanRequest::record_seeds).
 struct SeedOutcome {
-  Seed seed;                ///< Where ISF started.
-  std::string verdict;      ///< "accepted", "duplicate" or the rejection reason (isf:*, ...).
+  Seed seed;            ///< Where ISF started.
+  std::string verdict;  ///< "accepted", "duplicate" or the rejection reason (isf:*, ...).
+  /// ISF's own account of a run that lost the surface or hit a limit, e.g. "level 3 iteration
+  /// 1: too_few_correspondences (0 + 2 pairs)": which pyramid level and iteration, and the pairs
+  /// left per finger. Empty for runs that converged normally.
+  std::string detail;
   bool fitted = false;      ///< ISF converged: `fit` holds its (checked) pose and terms.
   GraspCandidate fit;       ///< Valid when `fitted`.
   int family_accepted = 0;  ///< Tilted, spun or slid members of this fit accepted as grasps.

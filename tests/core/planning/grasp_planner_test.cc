@@ -447,6 +447,28 @@ TEST(GraspPlannerTest, ATableAloneGivesNoGraspAndSaysWhy) {
   EXPECT_THAT(result->no_grasp_reason, ::testing::HasSubstr("no grasp found in 40 ISF runs"));
 }
 
+TEST(GraspPlannerTest, TracedRunsThatLoseTheSurfaceSayWhereIsfLostIt) {
+  const GraspPlanner planner;
+  PlanRequest request = ShaftRequest();
+  request.cloud = testing::TableOnly();
+  request.options.max_isf_runs = 40;
+  request.record_seeds = true;
+
+  const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(result.ok()) << result.status();
+  int lost = 0;
+  for (const SeedOutcome& o : result->seed_outcomes) {
+    if (o.verdict.rfind("isf:", 0) != 0) continue;
+    ++lost;
+    // "level L iteration I: <outcome> (a + b pairs)" or "final pose: <outcome>".
+    EXPECT_THAT(o.detail, ::testing::HasSubstr(o.verdict.substr(4))) << o.verdict;
+    EXPECT_THAT(o.detail, ::testing::ContainsRegex("^(level [0-9]+ iteration [0-9]+|final pose)"))
+        << o.detail;
+  }
+  EXPECT_GT(lost, 0);
+}
+
 TEST(GraspPlannerTest, AnEmptyBinGivesNoGraspAndSaysSo) {
   // The table as the floor of a 0.25 m bin, nothing on it: the end of a batch, not a bad request.
   const GraspPlanner planner;
