@@ -117,10 +117,9 @@ absl::StatusOr<PreparedPlan> PlanRunner::Prepare(const v1::PlanRequest& request,
   }
   FITGRASP_ASSIGN_OR_RETURN(const std::vector<std::string> names,
                             GripperNames(r, limits_.max_tool_set));
-  plan.tool_set = !r.tool_set.empty();
   for (size_t i = 0; i < names.size(); ++i) {
     absl::StatusOr<PreparedTool> tool = PrepareTool(names[i], r);
-    if (!tool.ok() && plan.tool_set) {
+    if (!tool.ok() && plan.tool_set()) {
       return absl::Status(tool.status().code(), absl::StrCat("tool_set[", i, "] '", names[i],
                                                              "': ", tool.status().message()));
     }
@@ -147,7 +146,7 @@ absl::StatusOr<PlanReply> PlanRunner::Run(const PreparedPlan& plan, const v1::Pl
   for (const PreparedTool& t : plan.tools) names.push_back(t.gripper->info().name);
   const std::string grippers = absl::StrJoin(names, ",");
   spdlog::debug("[{}] planning: {} '{}', {} points in frame '{}', seed {}, waited {:.1f} ms",
-                plan.request_id, plan.tool_set ? "tool set" : "gripper", grippers, cloud->size(),
+                plan.request_id, plan.tool_set() ? "tool set" : "gripper", grippers, cloud->size(),
                 cloud->frame_id, plan.seed, queue_wait_s * 1e3);
   // A tool set's request options give only the merged list's max_grasps (the same for every
   // tool: server default or the request's).
@@ -165,7 +164,7 @@ absl::StatusOr<PlanReply> PlanRunner::Run(const PreparedPlan& plan, const v1::Pl
     on_grasp(g, static_cast<int>(found.size()) - 1, names[static_cast<size_t>(g.tool)]);
   };
   absl::StatusOr<PlanReply> planned;
-  if (plan.tool_set) {
+  if (plan.tool_set()) {
     std::vector<Tool> tools;
     for (const PreparedTool& t : plan.tools) {
       tools.push_back({.gripper = &t.gripper->model(),
@@ -199,7 +198,7 @@ absl::StatusOr<PlanReply> PlanRunner::Run(const PreparedPlan& plan, const v1::Pl
   spdlog::info(
       "[{}] planned with {} '{}': {} grasps, stop {}, {} ISF runs, first grasp {:.1f} ms, plan "
       "{:.1f} ms (queue {:.1f} ms, prepare {:.1f} ms, {} points)",
-      plan.request_id, plan.tool_set ? "tool set" : "gripper", grippers, r.grasps.size(),
+      plan.request_id, plan.tool_set() ? "tool set" : "gripper", grippers, r.grasps.size(),
       r.stop_reason, r.isf_runs, r.first_grasp_ms, r.total_ms, queue_wait_s * 1e3, r.prepare_ms,
       r.input_points);
   if (r.stop_reason == "deadline") {

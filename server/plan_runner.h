@@ -34,12 +34,13 @@ struct PreparedPlan {
   std::string request_id = {};
   /// The request's gripper, or its tool set's grippers in the request's order (never empty).
   std::vector<PreparedTool> tools = {};
-  bool tool_set = false;            ///< The request named a tool set (PlanWithToolSet).
   ServicePlanRequest request = {};  ///< Everything but the cloud's points.
   uint64_t seed = 1;
   std::chrono::steady_clock::time_point arrival =
       {};  ///< found_after_s and the budget count from it.
   std::optional<std::chrono::steady_clock::time_point> deadline;  ///< The RPC deadline, if any.
+  /// The request named a tool set (planned with PlanWithToolSet).
+  bool tool_set() const { return !request.tool_set.empty(); }
 };
 
 /// What the server does for one plan call, apart from gRPC: checks, the planner call, metrics
