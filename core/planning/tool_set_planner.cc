@@ -67,10 +67,20 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
   int empty_bins = 0;
   for (size_t t = 0; t < tools.size(); ++t) {
     const bool cancelled = control.cancel != nullptr && control.cancel->load();
-    if (cancelled || (control.deadline && Clock::now() >= *control.deadline)) {
+    if (!cut_short && (cancelled || (control.deadline && Clock::now() >= *control.deadline))) {
       out.stop_reason = cancelled ? "cancelled" : "deadline";
       cut_short = true;
-      break;
+    }
+    if (cut_short) {
+      // A tool the call never reached still gets its entry, so per_tool lines up with tools.
+      PlanResult skipped;
+      skipped.stop_reason = "not_run";
+      skipped.input_points = request.cloud.size();
+      skipped.no_grasp_reason = out.stop_reason == "cancelled"
+                                    ? "not planned: the call was cancelled before its turn"
+                                    : "not planned: the call's deadline passed before its turn";
+      out.per_tool.push_back(std::move(skipped));
+      continue;
     }
     r.options = tools[t].options;
     if (share) r.options.scene.voxel = 0.0;  // Thinned already.
@@ -103,7 +113,6 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
     }
     if (plan->stop_reason == "empty_bin") ++empty_bins;
     out.per_tool.push_back(*std::move(plan));
-    if (cut_short) break;
   }
   // Each tool's list is already best first; a stable sort on the same key keeps, among equals,
   // the tools' order and each tool's own order.
@@ -127,7 +136,6 @@ absl::StatusOr<ToolSetPlanResult> PlanWithToolSet(const GraspPlanner& planner,
       absl::StrAppend(&out.no_grasp_reason, t == 0 ? "" : "; ", tools[t].gripper->name(), ": ",
                       out.per_tool[t].no_grasp_reason);
     }
-    if (out.no_grasp_reason.empty()) out.no_grasp_reason = "stopped before any gripper planned";
   }
   out.total_ms = ms_since(Clock::now());
   return out;

@@ -30,7 +30,10 @@ struct ToolSetPlanResult {
   /// first, then by score (the fit's point-to-plane RMS, comparable across fingertips); ties keep
   /// the tools' order.
   std::vector<GraspCandidate> grasps;
-  /// Each tool's plan, in the order of the tools (its grasps with their own ranks and tool).
+  /// Each tool's plan, one per tool in the order of the tools (its grasps with their own ranks
+  /// and tool). A tool the call never reached, because the caller's deadline passed or it was
+  /// cancelled while an earlier tool planned, has stop_reason "not_run", no ISF run, and a
+  /// no_grasp_reason saying so.
   std::vector<PlanResult> per_tool;
   /// "max_grasps" when `grasps` is full; else "cancelled" or "deadline" when a tool's plan was
   /// cut short by the caller's control; else "empty_bin" when every tool's was; else

@@ -162,6 +162,49 @@ TEST(ToolSetPlannerTest, APassedDeadlinePlansNoToolAndSaysSo) {
   ASSERT_TRUE(off.ok()) << off.status();
   EXPECT_EQ(off->stop_reason, "cancelled");
   EXPECT_EQ(off->isf_runs, 0);
+  // Every gripper keeps its entry, in the set's order, saying it was not planned.
+  for (const auto* set : {&*late, &*off}) {
+    ASSERT_EQ(set->per_tool.size(), tools.size());
+    for (const PlanResult& p : set->per_tool) {
+      EXPECT_EQ(p.stop_reason, "not_run");
+      EXPECT_EQ(p.isf_runs, 0);
+      EXPECT_THAT(p.no_grasp_reason, ::testing::HasSubstr("not planned"));
+    }
+  }
+  EXPECT_THAT(late->no_grasp_reason, ::testing::HasSubstr("deadline passed"));
+  EXPECT_THAT(off->no_grasp_reason, ::testing::HasSubstr("cancelled"));
+}
+
+// Cancelled while the first gripper plans: it stops "cancelled" with what it found, and the
+// second, never reached, is listed "not_run".
+TEST(ToolSetPlannerTest, AToolSetCancelledMidwayListsTheGrippersItNeverReached) {
+  const GraspPlanner planner;
+  std::atomic<bool> cancel{false};
+  PlanControl control;
+  control.cancel = &cancel;
+  // Room for more grasps than the first batch can give, so the cancel is what stops it.
+  const std::vector<Tool> tools = {ToolOf("default", 40), ToolOf("pin", 40)};
+  int streamed = 0;
+  const GraspCallback stop_after_first = [&](const GraspCandidate& g) {
+    EXPECT_EQ(g.tool, 0);
+    ++streamed;
+    cancel = true;
+  };
+
+  const auto set = PlanWithToolSet(planner, tools, Request(testing::ShaftOnTable(), 40),
+                                   stop_after_first, control);
+
+  ASSERT_TRUE(set.ok()) << set.status();
+  ASSERT_GE(streamed, 1);
+  EXPECT_EQ(set->stop_reason, "cancelled");
+  ASSERT_EQ(set->per_tool.size(), 2u);
+  EXPECT_EQ(set->per_tool[0].stop_reason, "cancelled");
+  EXPECT_GT(set->per_tool[0].isf_runs, 0);
+  EXPECT_EQ(set->per_tool[1].stop_reason, "not_run");
+  EXPECT_EQ(set->per_tool[1].isf_runs, 0);
+  EXPECT_TRUE(set->per_tool[1].grasps.empty());
+  EXPECT_EQ(set->isf_runs, set->per_tool[0].isf_runs);
+  for (const GraspCandidate& g : set->grasps) EXPECT_EQ(g.tool, 0);
 }
 
 TEST(ToolSetPlannerTest, BadToolSetsAreErrorsNamingTheGripper) {
