@@ -10,7 +10,11 @@
 # ranked list; fitgrasp-eval judges each grasp with the gripper its line names). Each part is dropped
 # into the bin by the simulator with seed SCENE_SEED (default 11, the scenes every figure in
 # docs/planner.md was measured on); another SCENE_SEED places the parts differently, to see how
-# far the figures hold beyond those placements. A scene folder whose scene.json names another
+# far the figures hold beyond those placements. One seed drops every part at about the same
+# spot: 11 near the middle (part centres 73-99 mm from the nearest inner wall), 12 beside the
+# long -y wall (15-64 mm), 13 toward the (-x, -y) corner (35-72 mm); the rest poses differ too
+# (on seed 12 the bearing ring, gears, V-pulley, pipe coupling and round spacer stand on their
+# rims). The wall_mm column is that distance. A scene folder whose scene.json names another
 # seed is made anew.
 set -euo pipefail
 build="${1:-build}"
@@ -28,7 +32,7 @@ scene_seed="${SCENE_SEED:-11}"
 library="$("$sim" --list-objects --json)"
 ids="${PARTS:-$(python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))' <<< "$library")}"
 total_parts=0; parts_ok=0; total_grasps=0; total_pass=0; with_grasps=0; top_total=0
-printf '%-28s %-9s %7s %7s %5s %9s\n' part gripper planned passed top1 plan_ms
+printf '%-28s %-9s %7s %7s %5s %9s %7s\n' part gripper planned passed top1 plan_ms wall_mm
 for id in $ids; do
   dir="$out/$id"
   made_with="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$dir/scene.json" 2>/dev/null || true)"
@@ -43,6 +47,11 @@ for id in $ids; do
   fi
   "$plan" plan --scene "$dir" --gripper "$gripper" --json --quiet ${extra[@]+"${extra[@]}"} > "$dir/grasps.jsonl"
   planned=$(grep -c '"position"' "$dir/grasps.jsonl" || true)
+  # The part's centre to the nearest inner bin wall, mm.
+  wall_mm=$(python3 -c '
+import json,sys
+s=json.load(open(sys.argv[1])); p=s["objects"][0]["X_WO"]["position"]; b=s["bin"]["inner_size"]
+print(round(1e3*min(b[0]/2-abs(p[0]), b[1]/2-abs(p[1]))))' "$dir/scene.json")
   ms=$(tail -1 "$dir/grasps.jsonl" | python3 -c 'import json,sys; print(int(json.load(sys.stdin)["summary"]["plan_ms"]))')
   passed=0; top="-"
   if [ "$planned" -gt 0 ]; then
@@ -56,7 +65,7 @@ print(sum(ok), "yes" if ok and ok[0] else "no")')
     with_grasps=$((with_grasps+1))
     [ "$top" = yes ] && top_total=$((top_total+1))
   fi
-  printf '%-28s %-9s %7d %7d %5s %9d\n' "$id" "$([ -n "${TOOLSET:-}" ] && echo tool_set || basename "$gripper")" "$planned" "$passed" "$top" "$ms"
+  printf '%-28s %-9s %7d %7d %5s %9d %7d\n' "$id" "$([ -n "${TOOLSET:-}" ] && echo tool_set || basename "$gripper")" "$planned" "$passed" "$top" "$ms" "$wall_mm"
   total_parts=$((total_parts+1)); total_grasps=$((total_grasps+planned)); total_pass=$((total_pass+passed))
   [ "$planned" -ge 10 ] && parts_ok=$((parts_ok+1))
 done
