@@ -43,5 +43,8 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   floor_clearance_sigmas: 3 # the pads reach down beside flat parts: stay above the floor noise
   seat_fingers: 1           # a plane pad on a round part sinks in when fitted: seat it on contact
   free_rotation_max_ratio: 0.6  # a pad turns in its own plane almost freely on a wall strip
-  free_translation_slide_step: 0 # slid pads: no part gained 10 grasps, fewer passed (docs/planner.md)
+  free_translation_slide_step: 0.006  # slide a pad fit along its wall to the wall's other places,
+  free_translation_max_rms_growth: 3   # keeping copies whose RMS grew up to 3x (not 1.2x) and which
+  free_translation_min_coverage: 0.5   # keep half the fit's coverage: thin-pad parts, scene seed 11,
+                                       # plan seeds 1-3: 85 of 86 grasps passing -> 106 of 106
   max_point_to_plane_rms: 0.0004  # 4-5 mm walls: passing fits 0.19-0.35 mm, failing 0.49-0.63

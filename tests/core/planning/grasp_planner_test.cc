@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -242,6 +243,77 @@ TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
   EXPECT_GT(found["plate"], found["flat_pad"]);
   std::printf("flat bar: %d grasps with plate pads, %d with flat_pad's\n", found["plate"],
               found["flat_pad"]);
+}
+
+// A 4 mm wall, 40 mm long (x) and 20 mm tall, standing on a table at z = 0.5 (a U-channel's
+// base on its cut face), seen from the origin looking down +z: the table and the wall's top
+// strip with the simulated bins' 0.8 mm depth noise, and its two sides with 0.1 mm of noise
+// across them (as cameras either side would see them).
+PointCloud WallOnTable() {
+  const double table_z = 0.5, top_z = 0.48, step = 0.001;
+  std::mt19937_64 random(7);
+  std::normal_distribution<double> noise(0.0, 0.0008), across(0.0, 0.0001);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -0.06; x <= 0.06; x += step) {
+    for (double y = -0.05; y <= 0.05; y += step) {
+      const bool on_wall = std::abs(x) <= 0.020 && std::abs(y) <= 0.002;
+      p.emplace_back(x, y, (on_wall ? top_z : table_z) + noise(random));
+      n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  for (double x = -0.020; x <= 0.020; x += step) {
+    for (double z = top_z + step; z < table_z; z += step) {
+      for (const double side : {-1.0, 1.0}) {
+        p.emplace_back(x, side * 0.002 + across(random), z);
+        n.emplace_back(0.0, side, 0.0);
+      }
+    }
+  }
+  PointCloud cloud = testing::CloudFrom(p, n);
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
+// grippers/thin_pad slides each new pad fit along its wall and keeps copies whose RMS grew up to
+// 3x and which keep half the fit's coverage; the planner's defaults (1.2x, 0.7: kept for grooves,
+// which sink into a shaft's step) keep fewer. Seed 3: 6 grasps, 5 of them slid, against 4 (3).
+TEST(GraspPlannerTest, ThinPadsSlideAlongAWallToItsOtherPlaces) {
+  const GraspPlanner planner;
+  const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/thin_pad"));
+  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
+  PlanRequest request;
+  request.cloud = WallOnTable();
+  request.seed = 3;
+  request.options.max_grasps = 10;
+  request.options.max_isf_runs = 60;
+  request.options.time_budget_s = 30.0;
+  ASSERT_THAT(ApplyGripperPlannerDefaults(gripper.spec(), &request.options), testing::IsOk());
+  ASSERT_EQ(request.options.free_translation_max_rms_growth, 3.0);  // The YAML's.
+  request.options.free_rotation_tilt_step = 0.0;  // Places, not tilts of one place.
+  PlanRequest tight = request;
+  tight.options.free_translation_max_rms_growth = 1.2;
+  tight.options.free_translation_min_coverage = 0.7;
+
+  const auto slid = planner.Plan(gripper, volume, request);
+  const auto kept_tight = planner.Plan(gripper, volume, tight);
+
+  ASSERT_TRUE(slid.ok()) << slid.status();
+  ASSERT_TRUE(kept_tight.ok()) << kept_tight.status();
+  const auto count_slid = [](const PlanResult& r) {
+    int n = 0;
+    for (const GraspCandidate& g : r.grasps) n += g.family_slide > 0.0 ? 1 : 0;
+    return n;
+  };
+  for (const GraspCandidate& g : slid->grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.width, 0.004, 0.0015);                   // Across the wall ...
+    EXPECT_LT(std::abs(g.X_CG.translation().x()), 0.020);  // ... somewhere along it.
+  }
+  std::printf("4 mm wall: %zu grasps (%d slid) with the YAML's bounds, %zu (%d) with 1.2x / 0.7\n",
+              slid->grasps.size(), count_slid(*slid), kept_tight->grasps.size(),
+              count_slid(*kept_tight));
+  EXPECT_GT(count_slid(*slid), count_slid(*kept_tight));
+  EXPECT_GT(slid->grasps.size(), kept_tight->grasps.size());
 }
 
 TEST(GraspPlannerTest, WithoutABinGraspsApproachIntoTheTablePlane) {
