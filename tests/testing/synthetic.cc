@@ -110,22 +110,36 @@ PointCloud Perturb(const PointCloud& cloud, double sigma, double drop_fraction, 
   return out;
 }
 
-PointCloud FlatBarOnTable() {
-  const double table_z = 0.5, top_z = 0.494, step = 0.001;
-  std::mt19937_64 random(5);
+PointCloud BoxOnTable(double half_x, double half_y, double top_z, uint64_t seed,
+                      double side_noise) {
+  const double table_z = 0.5, step = 0.001;
+  std::mt19937_64 random(seed);
   std::normal_distribution<double> noise(0.0, 0.0008);
   std::vector<Eigen::Vector3d> p, n;
   for (double x = -0.06; x <= 0.06; x += step) {
     for (double y = -0.05; y <= 0.05; y += step) {
-      const bool on_bar = std::abs(x) <= 0.030 && std::abs(y) <= 0.010;
-      p.emplace_back(x, y, (on_bar ? top_z : table_z) + noise(random));
+      const bool on_box = std::abs(x) <= half_x && std::abs(y) <= half_y;
+      p.emplace_back(x, y, (on_box ? top_z : table_z) + noise(random));
       n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  if (side_noise > 0.0) {
+    std::normal_distribution<double> across(0.0, side_noise);
+    for (double x = -half_x; x <= half_x; x += step) {
+      for (double z = top_z + step; z < table_z; z += step) {
+        for (const double side : {-1.0, 1.0}) {
+          p.emplace_back(x, side * half_y + across(random), z);
+          n.emplace_back(0.0, side, 0.0);
+        }
+      }
     }
   }
   PointCloud cloud = CloudFrom(p, n);
   cloud.sensor_origin = Eigen::Vector3d::Zero();
   return cloud;
 }
+
+PointCloud FlatBarOnTable() { return BoxOnTable(0.030, 0.010, 0.494, 5); }
 
 PointCloud TableOnly(double table_z, double spacing) {
   PointCloud cloud;

@@ -49,9 +49,15 @@ PointCloud CloudFrom(const std::vector<Eigen::Vector3d>& p, const std::vector<Ei
 /// upper half, sampled at `spacing`, normals toward the camera, sensor origin set.
 PointCloud ShaftOnTable(double radius = 0.010, double table_z = 0.5, double spacing = 0.001);
 
-/// What a camera at the origin looking down +z sees of a 60 x 20 x 6 mm flat bar lying along x on
-/// a table at z = 0.5: the table around it and the bar's top face (its sides are hidden), with
-/// 0.8 mm of depth noise (the simulated bins' stereo noise at 0.65 m), sensor origin set.
+/// What a camera at the origin looking down +z sees of a box on a table at z = 0.5 (|x| <= half_x,
+/// |y| <= half_y, its top face at top_z < 0.5): the table around it and the box's top face, with
+/// 0.8 mm of depth noise (the simulated bins' stereo noise at 0.65 m) drawn from `seed`. With
+/// side_noise > 0 also its two faces at y = ±half_y (as cameras either side would see them), with
+/// that much noise across them. Sensor origin set.
+PointCloud BoxOnTable(double half_x, double half_y, double top_z, uint64_t seed,
+                      double side_noise = 0.0);
+
+/// BoxOnTable of a 60 x 20 x 6 mm flat bar lying along x (its sides hidden).
 PointCloud FlatBarOnTable();
 
 /// Only the table of ShaftOnTable: nothing a 10-30 mm jaw can grasp.

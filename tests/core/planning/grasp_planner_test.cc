@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -161,16 +161,24 @@ PointCloud RingOnTable() {
   return cloud;
 }
 
+// A request to plan `cloud` with a shipped gripper's YAML planner defaults, a small ISF budget and
+// time enough for a loaded machine.
+PlanRequest ShippedRequest(const GripperModel& gripper, PointCloud cloud, uint64_t seed,
+                           int max_grasps, int max_isf_runs) {
+  PlanRequest request;
+  request.cloud = std::move(cloud);
+  request.seed = seed;
+  request.options.max_grasps = max_grasps;
+  request.options.max_isf_runs = max_isf_runs;
+  request.options.time_budget_s = 30.0;
+  EXPECT_THAT(ApplyGripperPlannerDefaults(gripper.spec(), &request.options), testing::IsOk());
+  return request;
+}
+
 TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
   const GripperModel bore = *LoadGripper(testing::SourcePath("grippers/bore"));
   const GripperCollisionVolume volume = *GripperCollisionVolume::Create(bore);
-  PlanRequest request;
-  request.cloud = RingOnTable();
-  request.seed = 3;
-  request.options.max_grasps = 10;
-  request.options.max_isf_runs = 60;
-  request.options.time_budget_s = 30.0;
-  ASSERT_THAT(ApplyGripperPlannerDefaults(bore.spec(), &request.options), testing::IsOk());
+  PlanRequest request = ShippedRequest(bore, RingOnTable(), 3, 10, 60);
   ASSERT_GT(request.options.free_rotation_spin_step, 0.0);
   const GraspPlanner planner;
 
@@ -217,13 +225,7 @@ TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
   for (const std::string name : {"plate", "flat_pad"}) {
     const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/" + name));
     const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
-    PlanRequest request;
-    request.cloud = testing::FlatBarOnTable();
-    request.seed = 4;
-    request.options.max_grasps = 6;
-    request.options.max_isf_runs = 80;
-    request.options.time_budget_s = 30.0;
-    ASSERT_THAT(ApplyGripperPlannerDefaults(gripper.spec(), &request.options), testing::IsOk());
+    const PlanRequest request = ShippedRequest(gripper, testing::FlatBarOnTable(), 4, 6, 80);
 
     const auto result = planner.Plan(gripper, volume, request);
 
@@ -245,35 +247,6 @@ TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
               found["flat_pad"]);
 }
 
-// A 4 mm wall, 40 mm long (x) and 20 mm tall, standing on a table at z = 0.5 (a U-channel's
-// base on its cut face), seen from the origin looking down +z: the table and the wall's top
-// strip with the simulated bins' 0.8 mm depth noise, and its two sides with 0.1 mm of noise
-// across them (as cameras either side would see them).
-PointCloud WallOnTable() {
-  const double table_z = 0.5, top_z = 0.48, step = 0.001;
-  std::mt19937_64 random(7);
-  std::normal_distribution<double> noise(0.0, 0.0008), across(0.0, 0.0001);
-  std::vector<Eigen::Vector3d> p, n;
-  for (double x = -0.06; x <= 0.06; x += step) {
-    for (double y = -0.05; y <= 0.05; y += step) {
-      const bool on_wall = std::abs(x) <= 0.020 && std::abs(y) <= 0.002;
-      p.emplace_back(x, y, (on_wall ? top_z : table_z) + noise(random));
-      n.emplace_back(0.0, 0.0, -1.0);
-    }
-  }
-  for (double x = -0.020; x <= 0.020; x += step) {
-    for (double z = top_z + step; z < table_z; z += step) {
-      for (const double side : {-1.0, 1.0}) {
-        p.emplace_back(x, side * 0.002 + across(random), z);
-        n.emplace_back(0.0, side, 0.0);
-      }
-    }
-  }
-  PointCloud cloud = testing::CloudFrom(p, n);
-  cloud.sensor_origin = Eigen::Vector3d::Zero();
-  return cloud;
-}
-
 // grippers/thin_pad slides each new pad fit along its wall and keeps copies whose RMS grew up to
 // 3x and which keep half the fit's coverage; the planner's defaults (1.2x, 0.7: kept for grooves,
 // which sink into a shaft's step) keep fewer. Seed 3: 6 grasps, 5 of them slid, against 4 (3).
@@ -281,13 +254,10 @@ TEST(GraspPlannerTest, ThinPadsSlideAlongAWallToItsOtherPlaces) {
   const GraspPlanner planner;
   const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/thin_pad"));
   const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
-  PlanRequest request;
-  request.cloud = WallOnTable();
-  request.seed = 3;
-  request.options.max_grasps = 10;
-  request.options.max_isf_runs = 60;
-  request.options.time_budget_s = 30.0;
-  ASSERT_THAT(ApplyGripperPlannerDefaults(gripper.spec(), &request.options), testing::IsOk());
+  // A 4 mm wall, 40 mm long (x) and 20 mm tall, standing on the table (a U-channel's base on
+  // its cut face), its sides seen with 0.1 mm of noise across them.
+  PlanRequest request =
+      ShippedRequest(gripper, testing::BoxOnTable(0.020, 0.002, 0.48, 7, 0.0001), 3, 10, 60);
   ASSERT_EQ(request.options.free_translation_max_rms_growth, 3.0);  // The YAML's.
   request.options.free_rotation_tilt_step = 0.0;  // Places, not tilts of one place.
   PlanRequest tight = request;
