@@ -262,7 +262,10 @@ bool WorthFamily(const SeedRun& run, bool new_grasp) {
 // - spun: the checked fit turned about the bin's approach axis through the grasp point by step,
 //   2·step, ... over a half turn, kept where Check passes it. No stiffness test: on a ring held
 //   from inside, the estimated normals of a 16 mm bore made the spin look as stiff as a tilt
-//   (ratio 0.41 against 0.15).
+//   (ratio 0.41 against 0.15);
+// - slid: the checked fit moved along its free translations (below), and with
+//   tilt_slid_members each slid copy that passes tilted as the fit is, about the same free axis
+//   moved with it.
 std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
                                           const GripperCollisionVolume& collision,
                                           const PlanningScene& scene, const PlannerOptions& o,
@@ -279,15 +282,13 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
       members.back().grasp.family_tilt = member.tilt;
     }
   };
-  if (run.fit && run.free) {
-    std::vector<double> tilts;
-    for (double t = o.free_rotation_tilt_step; t <= o.free_rotation_max_tilt + 1e-9;
-         t += o.free_rotation_tilt_step) {
-      tilts.push_back(t);
-      tilts.push_back(-t);
-    }
-    check(*run.fit, *run.free, tilts, o.free_rotation);
+  std::vector<double> tilts;
+  for (double t = o.free_rotation_tilt_step; Tilting(o) && t <= o.free_rotation_max_tilt + 1e-9;
+       t += o.free_rotation_tilt_step) {
+    tilts.push_back(t);
+    tilts.push_back(-t);
   }
+  if (run.fit && run.free) check(*run.fit, *run.free, tilts, o.free_rotation);
   if (run.checked && o.free_rotation_spin_step > 0.0) {
     std::vector<double> spins;
     const double turn = o.symmetric_fingers ? std::numbers::pi : 2.0 * std::numbers::pi;
@@ -336,8 +337,20 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
               o.free_translation_max_rms_growth * fit.point_to_plane_rms) {
         continue;
       }
+      const bool tilt_it = o.tilt_slid_members && run.fit && run.free && !tilts.empty();
+      std::optional<IsfResult> slid;
+      if (tilt_it) slid = member.fit;
       members.push_back(Check(gripper, collision, scene, o, seed, std::move(member.fit)));
       members.back().grasp.family_slide = member.offset.norm();
+      if (tilt_it && members.back().accepted) {
+        FreeRotation moved = *run.free;
+        moved.point += member.offset;
+        const size_t first = members.size();
+        check(*slid, moved, tilts, o.free_rotation);
+        for (size_t i = first; i < members.size(); ++i) {
+          members[i].grasp.family_slide = member.offset.norm();
+        }
+      }
     }
   }
   return members;

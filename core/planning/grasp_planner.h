@@ -117,6 +117,12 @@ struct PlannerOptions {
   /// Free directions within this angle of the fit's approach are not slid along (rad): deeper
   /// or shallower blades in a bore stand on the seeds that would find the bore's other grasps.
   double free_translation_approach_angle = 0.5235987755982988;  ///< 30°.
+  /// Slid members that pass the checks are tilted too, as the fit they were slid from is (the
+  /// same free rotation moved with them): a pad or groove fit slid along a wall or a shaft is
+  /// tilted at each place it was slid to, not only at its first. On the 40 single parts with their
+  /// grippers (scene seed 11, plan seeds 1-3) 27 / 24 / 22 -> 28 / 27 / 26 parts with >= 10
+  /// grasps, 93.1 / 91.6 / 92.8 % -> 93.1 / 91.3 / 92.4 % passing (docs/planner.md).
+  bool tilt_slid_members = true;
   FreeTranslationOptions free_translation = {};
   /// The contact allowance of the collision test grows to this many times the fit's
   /// point-to-plane RMS on noisy clouds (never below the gripper's own allowance): at 3x a

@@ -1,8 +1,10 @@
 #include "core/planning/grasp_planner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <string>
 #include <utility>
@@ -247,43 +249,86 @@ TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
               found["flat_pad"]);
 }
 
+// A 4 mm wall, 40 mm long (x) and 20 mm tall, standing on the table (a U-channel's base on its cut
+// face), its sides seen with 0.1 mm of noise across them, to plan with grippers/thin_pad (seed 3).
+struct WallWithThinPads {
+  GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/thin_pad"));
+  GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
+
+  PlanRequest Request(int max_grasps) const {
+    return ShippedRequest(gripper, testing::BoxOnTable(0.020, 0.002, 0.48, 7, 0.0001), 3,
+                          max_grasps, 60);
+  }
+  // Plans `a` and `b`; a failed plan fails the test and gives no grasps.
+  std::pair<PlanResult, PlanResult> PlanBoth(const PlanRequest& a, const PlanRequest& b) const {
+    const GraspPlanner planner;
+    absl::StatusOr<PlanResult> ra = planner.Plan(gripper, volume, a);
+    absl::StatusOr<PlanResult> rb = planner.Plan(gripper, volume, b);
+    EXPECT_TRUE(ra.ok()) << ra.status();
+    EXPECT_TRUE(rb.ok()) << rb.status();
+    return {ra.ok() ? *std::move(ra) : PlanResult{}, rb.ok() ? *std::move(rb) : PlanResult{}};
+  }
+};
+
+int CountGrasps(const PlanResult& r, const std::function<bool(const GraspCandidate&)>& which) {
+  return static_cast<int>(std::count_if(r.grasps.begin(), r.grasps.end(), which));
+}
+
+bool Slid(const GraspCandidate& g) { return g.family_slide > 0.0; }
+
 // grippers/thin_pad slides each new pad fit along its wall and keeps copies whose RMS grew up to
 // 3x and which keep half the fit's coverage; the planner's defaults (1.2x, 0.7: kept for grooves,
 // which sink into a shaft's step) keep fewer. Seed 3: 6 grasps, 5 of them slid, against 4 (3).
 TEST(GraspPlannerTest, ThinPadsSlideAlongAWallToItsOtherPlaces) {
-  const GraspPlanner planner;
-  const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/thin_pad"));
-  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
-  // A 4 mm wall, 40 mm long (x) and 20 mm tall, standing on the table (a U-channel's base on
-  // its cut face), its sides seen with 0.1 mm of noise across them.
-  PlanRequest request =
-      ShippedRequest(gripper, testing::BoxOnTable(0.020, 0.002, 0.48, 7, 0.0001), 3, 10, 60);
+  const WallWithThinPads wall;
+  PlanRequest request = wall.Request(10);
   ASSERT_EQ(request.options.free_translation_max_rms_growth, 3.0);  // The YAML's.
   request.options.free_rotation_tilt_step = 0.0;  // Places, not tilts of one place.
   PlanRequest tight = request;
   tight.options.free_translation_max_rms_growth = 1.2;
   tight.options.free_translation_min_coverage = 0.7;
 
-  const auto slid = planner.Plan(gripper, volume, request);
-  const auto kept_tight = planner.Plan(gripper, volume, tight);
+  const auto [slid, kept_tight] = wall.PlanBoth(request, tight);
 
-  ASSERT_TRUE(slid.ok()) << slid.status();
-  ASSERT_TRUE(kept_tight.ok()) << kept_tight.status();
-  const auto count_slid = [](const PlanResult& r) {
-    int n = 0;
-    for (const GraspCandidate& g : r.grasps) n += g.family_slide > 0.0 ? 1 : 0;
-    return n;
-  };
-  for (const GraspCandidate& g : slid->grasps) {
+  for (const GraspCandidate& g : slid.grasps) {
     EXPECT_TRUE(g.collision_free);
     EXPECT_NEAR(g.width, 0.004, 0.0015);                   // Across the wall ...
     EXPECT_LT(std::abs(g.X_CG.translation().x()), 0.020);  // ... somewhere along it.
   }
   std::printf("4 mm wall: %zu grasps (%d slid) with the YAML's bounds, %zu (%d) with 1.2x / 0.7\n",
-              slid->grasps.size(), count_slid(*slid), kept_tight->grasps.size(),
-              count_slid(*kept_tight));
-  EXPECT_GT(count_slid(*slid), count_slid(*kept_tight));
-  EXPECT_GT(slid->grasps.size(), kept_tight->grasps.size());
+              slid.grasps.size(), CountGrasps(slid, Slid), kept_tight.grasps.size(),
+              CountGrasps(kept_tight, Slid));
+  EXPECT_GT(CountGrasps(slid, Slid), CountGrasps(kept_tight, Slid));
+  EXPECT_GT(slid.grasps.size(), kept_tight.grasps.size());
+}
+
+// A pad fit slid along a wall is tilted at each place it was slid to, as the fit itself is
+// (tilt_slid_members, on by default): grasps both slid and tilted, which it did not make before.
+TEST(GraspPlannerTest, SlidMembersAreTiltedToo) {
+  const WallWithThinPads wall;
+  const PlanRequest request = wall.Request(40);
+  ASSERT_GT(request.options.free_rotation_tilt_step, 0.0);
+  ASSERT_GT(request.options.free_translation_slide_step, 0.0);
+  ASSERT_TRUE(request.options.tilt_slid_members);
+  PlanRequest untilted = request;
+  untilted.options.tilt_slid_members = false;
+
+  const auto [with, plain] = wall.PlanBoth(request, untilted);
+
+  const auto slid_and_tilted = [](const GraspCandidate& g) {
+    return g.family_slide > 0.0 && g.family_tilt != 0.0;
+  };
+  for (const GraspCandidate& g : with.grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.width, 0.004, 0.0015);
+    EXPECT_LE(std::abs(g.family_tilt), request.options.free_rotation_max_tilt + 1e-9);
+  }
+  std::printf("4 mm wall: %zu grasps, %d slid and tilted; %zu, %d without tilt_slid_members\n",
+              with.grasps.size(), CountGrasps(with, slid_and_tilted), plain.grasps.size(),
+              CountGrasps(plain, slid_and_tilted));
+  EXPECT_EQ(CountGrasps(plain, slid_and_tilted), 0);
+  EXPECT_GT(CountGrasps(with, slid_and_tilted), 0);
+  EXPECT_GT(with.grasps.size(), plain.grasps.size());
 }
 
 TEST(GraspPlannerTest, WithoutABinGraspsApproachIntoTheTablePlane) {
