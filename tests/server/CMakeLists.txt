@@ -5,7 +5,7 @@
 add_library(fitgrasp_server_testing STATIC server_process.cc)
 target_include_directories(fitgrasp_server_testing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fitgrasp_server_testing
-  PUBLIC fitgrasp_testing fitgrasp_health_proto absl::statusor
+  PUBLIC fitgrasp_testing fitgrasp_health_proto fitgrasp_proto absl::statusor
   PRIVATE fitgrasp_warnings fitgrasp_gripper absl::strings)
 target_compile_definitions(fitgrasp_server_testing PRIVATE
   FITGRASP_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"

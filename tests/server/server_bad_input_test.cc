@@ -202,13 +202,9 @@ class BadInputFixture : public testing::SharedServerTest {
 
   // The status of a streaming plan, and how many candidates came before it.
   grpc::Status Stream(const v1::PlanRequest& request, int* candidates) const {
-    grpc::ClientContext context;
-    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
-    const auto reader = stub_->PlanGrasps(&context, request);
-    v1::PlanGraspsResponse response;
-    *candidates = 0;
-    while (reader->Read(&response)) *candidates += response.has_candidate() ? 1 : 0;
-    return reader->Finish();
+    const testing::RawPlanStream raw = testing::StreamPlanRaw(server().address(), request);
+    *candidates = raw.candidates();
+    return raw.status;
   }
   grpc::Status Unary(const v1::PlanRequest& request) const {
     grpc::ClientContext context;

@@ -272,26 +272,24 @@ TEST_F(ServerPlanTest, UnaryToolSetPlanReturnsTheStreamedRanking) {
 
 // Read as raw messages, so the client's own mapping of names to tools hides nothing.
 TEST_F(ServerPlanTest, EveryStreamedGraspNamesItsGripper) {
-  const auto stub = v1::GraspPlanner::NewStub(
-      grpc::CreateChannel(server().address(), grpc::InsecureChannelCredentials()));
   for (const bool tool_set : {false, true}) {
     v1::PlanRequest request;
     convert::ToProto(tool_set ? ToolSetRequest() : ShaftRequest(), &request);
-    grpc::ClientContext context;
-    const auto reader = stub->PlanGrasps(&context, request);
-    std::multiset<std::string> grippers;
-    v1::PlanGraspsResponse message;
 
-    while (reader->Read(&message)) {
-      if (message.has_candidate()) grippers.insert(message.candidate().gripper());
+    const testing::RawPlanStream raw = testing::StreamPlanRaw(server().address(), request);
+
+    ASSERT_TRUE(raw.status.ok()) << raw.status.error_message();
+    ASSERT_FALSE(raw.messages.empty());
+    std::set<std::string> grippers;
+    for (const v1::PlanGraspsResponse& m : raw.messages) {
+      if (m.has_candidate()) grippers.insert(m.candidate().gripper());
     }
-
-    ASSERT_TRUE(reader->Finish().ok());
     const std::set<std::string> expected =
         tool_set ? std::set<std::string>{"flat_pad", "plate"} : std::set<std::string>{"default"};
-    EXPECT_EQ(std::set<std::string>(grippers.begin(), grippers.end()), expected);
-    EXPECT_EQ(message.summary().gripper(), tool_set ? "flat_pad,plate" : "default");
-    EXPECT_EQ(message.summary().per_gripper_size(), tool_set ? 2 : 0);
+    EXPECT_EQ(grippers, expected);
+    const v1::PlanSummary& summary = raw.messages.back().summary();
+    EXPECT_EQ(summary.gripper(), tool_set ? "flat_pad,plate" : "default");
+    EXPECT_EQ(summary.per_gripper_size(), tool_set ? 2 : 0);
   }
 }
 

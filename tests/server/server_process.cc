@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -283,6 +284,25 @@ CommandResult RunCommand(const std::string& binary, const std::vector<std::strin
 std::string ServerBinary() { return FITGRASP_SERVER_BINARY; }
 std::string HealthProbeBinary() { return FITGRASP_HEALTH_BINARY; }
 std::string CliBinary() { return FITGRASP_CLI_BINARY; }
+
+int RawPlanStream::candidates() const {
+  return static_cast<int>(
+      std::count_if(messages.begin(), messages.end(),
+                    [](const v1::PlanGraspsResponse& m) { return m.has_candidate(); }));
+}
+
+RawPlanStream StreamPlanRaw(const std::string& address, const v1::PlanRequest& request) {
+  const auto stub =
+      v1::GraspPlanner::NewStub(grpc::CreateChannel(address, grpc::InsecureChannelCredentials()));
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(120));
+  const auto reader = stub->PlanGrasps(&context, request);
+  RawPlanStream out;
+  v1::PlanGraspsResponse message;
+  while (reader->Read(&message)) out.messages.push_back(message);
+  out.status = reader->Finish();
+  return out;
+}
 
 GripperFiles DefaultGripperFiles() {
   GripperFiles files;

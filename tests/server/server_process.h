@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
 #include "core/geometry/point_cloud.h"
+#include "fitgrasp/v1/grasp_planner_service.grpc.pb.h"
 
 namespace fitgrasp::testing {
 
@@ -98,6 +100,16 @@ struct CommandResult {
 };
 CommandResult RunCommand(const std::string& binary, const std::vector<std::string>& args,
                          double timeout_s = 60.0);
+
+/// A streaming PlanGrasps to the server at `address`, read through gRPC's generated stub alone
+/// (no client library maps names or checks the stream), within a 120 s deadline: every message in
+/// order, and the call's status.
+struct RawPlanStream {
+  grpc::Status status;
+  std::vector<v1::PlanGraspsResponse> messages;
+  int candidates() const;  ///< How many messages are candidates.
+};
+RawPlanStream StreamPlanRaw(const std::string& address, const v1::PlanRequest& request);
 
 /// The binaries built with the tests.
 std::string ServerBinary();
