@@ -334,7 +334,8 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
     for (SlidFit& member : SlideFit(gripper, scene.pyramid(), fit, offsets, o.isf)) {
       if (member.fit.coverage < o.free_translation_min_coverage * fit.coverage ||
           member.fit.point_to_plane_rms >
-              o.free_translation_max_rms_growth * fit.point_to_plane_rms) {
+              std::max(o.free_translation_max_rms_growth * fit.point_to_plane_rms,
+                       o.free_translation_min_rms_bound)) {
         continue;
       }
       const bool tilt_it = o.tilt_slid_members && run.fit && run.free && !tilts.empty();
@@ -418,6 +419,10 @@ absl::Status Validate(const PlannerOptions& o) {
         o.free_translation_slide_step, ", ", o.free_translation_max_slide, ", ",
         o.free_translation_min_coverage, ", ", o.free_translation.max_ratio, ", ",
         o.free_translation_max_rms_growth, " and ", o.free_translation_approach_angle));
+  }
+  if (!(o.free_translation_min_rms_bound >= 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "free_translation_min_rms_bound must be >= 0 m, got ", o.free_translation_min_rms_bound));
   }
   if (!(o.free_rotation_spin_step >= 0.0) || !(o.free_rotation_spin_axis_angle >= 0.0) ||
       !(o.free_rotation_spin_axis_angle <= 0.5 * std::numbers::pi)) {

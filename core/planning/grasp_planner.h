@@ -114,6 +114,11 @@ struct PlannerOptions {
   /// ... and only if its point-to-plane RMS is at most this factor of the fit's: a groove slid
   /// from a bolt's shank onto its thicker neck or a shaft's step sinks into it.
   double free_translation_max_rms_growth = 1.2;
+  /// ... or at most this, metres, whichever is larger: on a noise-free surface (a CAD-clean
+  /// cloud, completed sides) a fit's RMS is about 0 and growth x RMS drops nearly every slid
+  /// copy (a 4 mm wall with completed sides: 1 of 4 grasps slid, 4 of 6 with 0.2 mm). The same
+  /// 40 single-part scenes gave the same grasps with 0, 0.1 and 0.2 mm (docs/planner.md).
+  double free_translation_min_rms_bound = 0.0002;
   /// Free directions within this angle of the fit's approach are not slid along (rad): deeper
   /// or shallower blades in a bore stand on the seeds that would find the bore's other grasps.
   double free_translation_approach_angle = 0.5235987755982988;  ///< 30°.

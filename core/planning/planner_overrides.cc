@@ -103,6 +103,8 @@ const std::vector<Entry>& Entries() {
                     "free directions this close to the approach are not slid, rad"),
       FITGRASP_REAL("free_translation_max_rms_growth", free_translation_max_rms_growth, 1.0, 100.0,
                     "largest residual growth of a slid member, as a factor of the fit's"),
+      FITGRASP_REAL("free_translation_min_rms_bound", free_translation_min_rms_bound, 0.0, 0.01,
+                    "residual a slid member may always reach, m (the growth bound's floor)"),
       FITGRASP_FLAG("tilt_slid_members", tilt_slid_members,
                     "tilt slid family members as their fit is tilted (0/1)"),
       FITGRASP_REAL("free_translation_max_ratio", free_translation.max_ratio, 0.0, 1.0,

@@ -302,6 +302,33 @@ TEST(GraspPlannerTest, ThinPadsSlideAlongAWallToItsOtherPlaces) {
   EXPECT_GT(slid.grasps.size(), kept_tight.grasps.size());
 }
 
+// On a noise-free surface a fit's RMS is about 0 (here 0.003 and 0.036 mm: the wall's sides come
+// from side completion only, exact planes), and a bound of growth x RMS alone drops nearly every
+// slid copy (their RMS 0.05-0.15 mm). The bound's absolute floor (free_translation_min_rms_bound,
+// 0.2 mm) keeps them: seed 3, 6 grasps with 4 slid, against 4 with 1.
+TEST(GraspPlannerTest, APadFitOnANoiseFreeWallStillSlides) {
+  const WallWithThinPads wall;
+  PlanRequest request = wall.Request(10);
+  request.cloud = testing::BoxOnTable(0.020, 0.002, 0.48, 7);  // Sides hidden: completed.
+  request.options.free_rotation_tilt_step = 0.0;
+  ASSERT_GT(request.options.free_translation_min_rms_bound, 0.0);
+  PlanRequest relative_only = request;
+  relative_only.options.free_translation_min_rms_bound = 0.0;
+
+  const auto [slid, relative] = wall.PlanBoth(request, relative_only);
+
+  for (const GraspCandidate& g : slid.grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.width, 0.004, 0.0015);
+    EXPECT_LT(std::abs(g.X_CG.translation().x()), 0.020);
+  }
+  std::printf("noise-free 4 mm wall: %zu grasps (%d slid), %zu (%d) with the relative bound only\n",
+              slid.grasps.size(), CountGrasps(slid, Slid), relative.grasps.size(),
+              CountGrasps(relative, Slid));
+  EXPECT_GT(CountGrasps(slid, Slid), CountGrasps(relative, Slid));
+  EXPECT_GT(slid.grasps.size(), relative.grasps.size());
+}
+
 // A pad fit slid along a wall is tilted at each place it was slid to, as the fit itself is
 // (tilt_slid_members, on by default): grasps both slid and tilted, which it did not make before.
 TEST(GraspPlannerTest, SlidMembersAreTiltedToo) {
@@ -497,7 +524,9 @@ TEST(GraspPlannerTest, GraspsWithoutApproachMarginRankAfterThoseWithIt) {
   const GraspPlanner planner;
   PlanRequest request = ShaftRequest();
   request.cloud = WithPlateAt(request.cloud, 0.0225, 0.0, 0.05);
-  request.options.max_grasps = 10;
+  // 30, not 10: on this noise-free shaft one fit's slid and tilted members fill 10 grasps on one
+  // side of the plate's end.
+  request.options.max_grasps = 30;
 
   const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
 
@@ -640,10 +669,13 @@ TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
   shrinking_rms.options.free_translation_max_rms_growth = 0.5;
   PlanRequest wide_angle = ShaftRequest();
   wide_angle.options.free_translation_approach_angle = 2.0;
+  PlanRequest negative_bound = ShaftRequest();
+  negative_bound.options.free_translation_min_rms_bound = -0.0002;
 
   const auto step = planner.Plan(DefaultGripper(), DefaultVolume(), negative_step);
   const auto rms = planner.Plan(DefaultGripper(), DefaultVolume(), shrinking_rms);
   const auto angle = planner.Plan(DefaultGripper(), DefaultVolume(), wide_angle);
+  const auto bound = planner.Plan(DefaultGripper(), DefaultVolume(), negative_bound);
 
   EXPECT_EQ(step.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(step.status().message()),
@@ -657,6 +689,10 @@ TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
   EXPECT_THAT(std::string(angle.status().message()),
               ::testing::AllOf(::testing::HasSubstr("free_translation_approach_angle"),
                                ::testing::HasSubstr(" 2")));
+  EXPECT_EQ(bound.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(bound.status().message()),
+              ::testing::AllOf(::testing::HasSubstr("free_translation_min_rms_bound"),
+                               ::testing::HasSubstr("-0.0002")));
 }
 
 }  // namespace
