@@ -10,6 +10,7 @@
 #include "core/common/status_macros.h"
 #include "core/fitting/bore_centre.h"
 #include "core/fitting/shaft_axis.h"
+#include "core/fitting/squeeze_angle.h"
 #include "core/planning/finger_seating.h"
 
 namespace fitgrasp {
@@ -130,6 +131,16 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
     e.reason = "poor_fit";
     e.regret = Regret(1.0, false, false);
     return e;
+  }
+  if (o.max_squeeze_angle > 0.0) {
+    const std::optional<double> squeeze =
+        SqueezeAngle(Level0Pairs(gripper, scene.pyramid(), fit->X_CG, fit->width, o.isf),
+                     gripper.release_sign());
+    if (squeeze && *squeeze > o.max_squeeze_angle) {
+      e.reason = "squeeze_angle";
+      e.regret = Regret(1.0, false, false);
+      return e;
+    }
   }
   const Eigen::Vector3d p = fit->X_CG.translation();
   if (!scene.InRegion(p)) {
@@ -374,6 +385,7 @@ std::string Describe(const std::string& reason) {
   if (reason == "width_limit") return "the parts are wider or thinner than the jaw's stroke";
   if (reason == "low_coverage") return "too little of the fingertips touches the surface";
   if (reason == "poor_fit") return "the fingertips do not fit the surface closely enough";
+  if (reason == "squeeze_angle") return "the fingers would squeeze the part out of the jaw";
   if (reason == "outside_roi") return "fits fall outside the region of interest";
   if (reason == "unreachable") return "fits lie outside the approach cone or workspace";
   if (reason.rfind("collision:", 0) == 0) return "every fit collides (" + reason.substr(10) + ")";
@@ -419,6 +431,10 @@ absl::Status Validate(const PlannerOptions& o) {
         o.free_translation_slide_step, ", ", o.free_translation_max_slide, ", ",
         o.free_translation_min_coverage, ", ", o.free_translation.max_ratio, ", ",
         o.free_translation_max_rms_growth, " and ", o.free_translation_approach_angle));
+  }
+  if (!(o.max_squeeze_angle >= 0.0 && o.max_squeeze_angle <= std::numbers::pi)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("max_squeeze_angle must be in [0, pi] rad, got ", o.max_squeeze_angle));
   }
   if (!(o.free_translation_min_rms_bound >= 0.0)) {
     return absl::InvalidArgumentError(absl::StrCat(

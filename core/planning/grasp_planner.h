@@ -37,6 +37,13 @@ struct PlannerOptions {
   /// contact samples in contact, and a point-to-plane RMS at most max_point_to_plane_rms.
   double min_finger_coverage = 0.15;
   double max_point_to_plane_rms = 0.0015;  ///< Metres.
+  /// Reject fits whose squeeze leaves their contact surfaces by more than this (SqueezeAngle of
+  /// the level-0 pairs, rad; reason `squeeze_angle`); 0 = off. For pads: two flat patches hold
+  /// by friction only, and the ground truth's μ = 0.4 allows atan(0.4) = 21.8°. Off by default:
+  /// a groove's pairs lie on the upper half of a shaft that the cameras see, whose mean normal
+  /// tilts up by up to 45°; every groove grasp failed it (docs/planner.md). grippers/plate sets
+  /// 0.38 rad.
+  double max_squeeze_angle = 0.0;
   /// Reachability: approach within this angle of the approach axis (rad, 60°), and the grasp
   /// point inside `workspace_C` when given.
   double reach_cone_half_angle = 1.0471975511965976;

@@ -65,6 +65,9 @@ const std::vector<Entry>& Entries() {
                     "fraction of each finger's contact samples that must touch"),
       FITGRASP_REAL("max_point_to_plane_rms", max_point_to_plane_rms, 1e-6, 0.05,
                     "largest accepted fit residual, m"),
+      FITGRASP_REAL(
+          "max_squeeze_angle", max_squeeze_angle, 0.0, 3.1416,
+          "largest angle between the squeeze and a finger's surface normal, rad (0 = off)"),
       FITGRASP_REAL("reach_cone_half_angle", reach_cone_half_angle, 0.0, 3.1416,
                     "largest approach angle from the approach axis, rad"),
       FITGRASP_REAL("dedup_distance", dedup_distance, 0.0, 1.0, "same-grasp distance, m"),

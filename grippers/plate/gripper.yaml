@@ -47,3 +47,7 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
                                        # (6 mm before: link plate 9 -> 10 grasps on plan seed 3)
   free_rotation_spin_step: 0.3491  # pads on a round flange turn about the approach: 20° members
                                   # (flange nut 8, 9, 2 -> 10, 10, 7 grasps on plan seeds 1-3)
+  max_squeeze_angle: 0.38   # refuse pads that would squeeze a part out of the jaw, off its surface
+                            # by more than atan(0.4) = 21.8°: below a round part's equator (tool
+                            # set, scene seeds 11 / 12 / 13: 302 / 324, 190 / 267, 230 / 312 ->
+                            # 306 / 324, 186 / 254, 233 / 305 passing; docs/planner.md)

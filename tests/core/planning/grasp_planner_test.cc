@@ -329,6 +329,35 @@ TEST(GraspPlannerTest, APadFitOnANoiseFreeWallStillSlides) {
   EXPECT_GT(slid.grasps.size(), relative.grasps.size());
 }
 
+// grippers/plate refuses pads that would squeeze a part out of the jaw (max_squeeze_angle 0.38
+// rad, SqueezeAngle of each fit's level-0 pairs): on a 20 mm shaft lying on the table its pads
+// close straight across the shaft's equator (3-7° off the surface normals, seed 1) and pass; a
+// bound tighter than that refuses every fit, and says why.
+TEST(GraspPlannerTest, PlatePadsThatWouldSqueezeAPartOffTheirSurfaceAreRefused) {
+  const GripperModel plate = *LoadGripper(testing::SourcePath("grippers/plate"));
+  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(plate);
+  const PlanRequest request = ShippedRequest(plate, testing::ShaftOnTable(), 1, 10, 200);
+  ASSERT_EQ(request.options.max_squeeze_angle, 0.38);  // The YAML's.
+  PlanRequest strict = request;
+  strict.options.max_squeeze_angle = 0.01;
+  strict.options.max_isf_runs = 40;
+  const GraspPlanner planner;
+
+  const auto across = planner.Plan(plate, volume, request);
+  const auto refused = planner.Plan(plate, volume, strict);
+
+  ASSERT_TRUE(across.ok()) << across.status();
+  ASSERT_TRUE(refused.ok()) << refused.status();
+  EXPECT_EQ(across->grasps.size(), 10u);
+  for (const GraspCandidate& g : across->grasps) {
+    EXPECT_NEAR(g.X_CG.translation().z(), 0.49, 0.002);  // At the shaft's axis height.
+    EXPECT_NEAR(g.width, 0.020, 0.001);
+  }
+  EXPECT_TRUE(refused->grasps.empty());
+  EXPECT_GT(refused->rejections.count("squeeze_angle"), 0u);
+  EXPECT_THAT(refused->no_grasp_reason, ::testing::HasSubstr("squeeze the part out of the jaw"));
+}
+
 // A pad fit slid along a wall is tilted at each place it was slid to, as the fit itself is
 // (tilt_slid_members, on by default): grasps both slid and tilted, which it did not make before.
 TEST(GraspPlannerTest, SlidMembersAreTiltedToo) {
@@ -651,14 +680,21 @@ TEST(GraspPlannerTest, BadRankingOptionsAreErrorsNamingTheValue) {
   zero_rms.options.score_rms = 0.0;
   PlanRequest negative_margin = ShaftRequest();
   negative_margin.options.collision.approach_margin = -0.001;
+  PlanRequest negative_squeeze = ShaftRequest();
+  negative_squeeze.options.max_squeeze_angle = -0.1;
 
   const auto rms = planner.Plan(DefaultGripper(), DefaultVolume(), zero_rms);
   const auto margin = planner.Plan(DefaultGripper(), DefaultVolume(), negative_margin);
+  const auto squeeze = planner.Plan(DefaultGripper(), DefaultVolume(), negative_squeeze);
 
   EXPECT_EQ(rms.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(rms.status().message()), ::testing::HasSubstr("score_rms must be > 0"));
   EXPECT_EQ(margin.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(std::string(margin.status().message()), ::testing::HasSubstr("-0.001"));
+  EXPECT_EQ(squeeze.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(
+      std::string(squeeze.status().message()),
+      ::testing::AllOf(::testing::HasSubstr("max_squeeze_angle"), ::testing::HasSubstr("-0.1")));
 }
 
 TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
