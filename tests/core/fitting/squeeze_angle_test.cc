@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -16,24 +15,17 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 // `tilt_down` below horizontal: pads on a round part lying on its side, below (> 0) or above
 // (< 0) its equator.
 Correspondences TwoPatches(double tilt_down, int points_per_finger = 4) {
-  std::vector<Eigen::Vector3d> q, n;
-  std::vector<double> side;
-  for (int s : {-1, 1}) {
-    for (int k = 0; k < points_per_finger; ++k) {
-      q.emplace_back(0.002 * k, s * 0.010, 0.001 * k);
-      n.emplace_back(0.0, s * std::cos(tilt_down), -std::sin(tilt_down));
-      side.push_back(s);
-    }
-  }
+  const int m = 2 * points_per_finger;
   Correspondences pairs;
-  const int m = static_cast<int>(q.size());
   pairs.q.resize(3, m);
   pairs.n_q.resize(3, m);
   pairs.side.resize(m);
   for (int i = 0; i < m; ++i) {
-    pairs.q.col(i) = q[static_cast<size_t>(i)];
-    pairs.n_q.col(i) = n[static_cast<size_t>(i)];
-    pairs.side[i] = side[static_cast<size_t>(i)];
+    const int k = i % points_per_finger;
+    const double s = i < points_per_finger ? -1.0 : 1.0;
+    pairs.q.col(i) = Eigen::Vector3d(0.002 * k, s * 0.010, 0.001 * k);
+    pairs.n_q.col(i) = Eigen::Vector3d(0.0, s * std::cos(tilt_down), -std::sin(tilt_down));
+    pairs.side[i] = s;
   }
   pairs.p = pairs.q;
   pairs.n_f = -pairs.n_q;

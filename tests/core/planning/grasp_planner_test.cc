@@ -276,9 +276,25 @@ int CountGrasps(const PlanResult& r, const std::function<bool(const GraspCandida
 
 bool Slid(const GraspCandidate& g) { return g.family_slide > 0.0; }
 
+// Every grasp of `more` is across WallWithThinPads' wall and somewhere along it, and `more` holds
+// more grasps and more slid ones than `fewer`; `what` names the comparison in the printed counts.
+void ExpectMoreSlidGraspsAcrossTheWall(const PlanResult& more, const PlanResult& fewer,
+                                       const char* what) {
+  for (const GraspCandidate& g : more.grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_NEAR(g.width, 0.004, 0.0015);                   // Across the wall ...
+    EXPECT_LT(std::abs(g.X_CG.translation().x()), 0.020);  // ... somewhere along it.
+  }
+  std::printf("%s: %zu grasps (%d slid) against %zu (%d)\n", what, more.grasps.size(),
+              CountGrasps(more, Slid), fewer.grasps.size(), CountGrasps(fewer, Slid));
+  EXPECT_GT(CountGrasps(more, Slid), CountGrasps(fewer, Slid));
+  EXPECT_GT(more.grasps.size(), fewer.grasps.size());
+}
+
 // grippers/thin_pad slides each new pad fit along its wall and keeps copies whose RMS grew up to
 // 3x and which keep half the fit's coverage; the planner's defaults (1.2x, 0.7: kept for grooves,
-// which sink into a shaft's step) keep fewer. Seed 3: 6 grasps, 5 of them slid, against 4 (3).
+// which sink into a shaft's step) keep fewer. Seed 3: 6 grasps, 5 of them slid, against 5 with 4
+// slid (4 with 3 before the RMS bound had its 0.2 mm floor).
 TEST(GraspPlannerTest, ThinPadsSlideAlongAWallToItsOtherPlaces) {
   const WallWithThinPads wall;
   PlanRequest request = wall.Request(10);
@@ -290,16 +306,7 @@ TEST(GraspPlannerTest, ThinPadsSlideAlongAWallToItsOtherPlaces) {
 
   const auto [slid, kept_tight] = wall.PlanBoth(request, tight);
 
-  for (const GraspCandidate& g : slid.grasps) {
-    EXPECT_TRUE(g.collision_free);
-    EXPECT_NEAR(g.width, 0.004, 0.0015);                   // Across the wall ...
-    EXPECT_LT(std::abs(g.X_CG.translation().x()), 0.020);  // ... somewhere along it.
-  }
-  std::printf("4 mm wall: %zu grasps (%d slid) with the YAML's bounds, %zu (%d) with 1.2x / 0.7\n",
-              slid.grasps.size(), CountGrasps(slid, Slid), kept_tight.grasps.size(),
-              CountGrasps(kept_tight, Slid));
-  EXPECT_GT(CountGrasps(slid, Slid), CountGrasps(kept_tight, Slid));
-  EXPECT_GT(slid.grasps.size(), kept_tight.grasps.size());
+  ExpectMoreSlidGraspsAcrossTheWall(slid, kept_tight, "4 mm wall, the YAML's bounds vs 1.2x / 0.7");
 }
 
 // On a noise-free surface a fit's RMS is about 0 (here 0.003 and 0.036 mm: the wall's sides come
@@ -317,16 +324,8 @@ TEST(GraspPlannerTest, APadFitOnANoiseFreeWallStillSlides) {
 
   const auto [slid, relative] = wall.PlanBoth(request, relative_only);
 
-  for (const GraspCandidate& g : slid.grasps) {
-    EXPECT_TRUE(g.collision_free);
-    EXPECT_NEAR(g.width, 0.004, 0.0015);
-    EXPECT_LT(std::abs(g.X_CG.translation().x()), 0.020);
-  }
-  std::printf("noise-free 4 mm wall: %zu grasps (%d slid), %zu (%d) with the relative bound only\n",
-              slid.grasps.size(), CountGrasps(slid, Slid), relative.grasps.size(),
-              CountGrasps(relative, Slid));
-  EXPECT_GT(CountGrasps(slid, Slid), CountGrasps(relative, Slid));
-  EXPECT_GT(slid.grasps.size(), relative.grasps.size());
+  ExpectMoreSlidGraspsAcrossTheWall(slid, relative,
+                                    "noise-free 4 mm wall, with the floor vs the relative bound");
 }
 
 // grippers/plate refuses pads that would squeeze a part out of the jaw (max_squeeze_angle 0.38
