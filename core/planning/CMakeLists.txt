@@ -12,5 +12,6 @@ fitgrasp_add_library(fitgrasp_planning
     mesh_volume.cc
     planning_scene.cc
     side_completion.cc
+    surface_under_pads.cc
     tool_set_planner.cc
   PUBLIC_DEPS fitgrasp_fitting fitgrasp_common)

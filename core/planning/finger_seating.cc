@@ -6,6 +6,8 @@
 #include <functional>
 #include <vector>
 
+#include "core/planning/surface_under_pads.h"
+
 namespace fitgrasp {
 
 absl::StatusOr<IsfResult> SeatFingers(const GripperModel& gripper, const ScenePyramid& scene,
@@ -13,28 +15,21 @@ absl::StatusOr<IsfResult> SeatFingers(const GripperModel& gripper, const ScenePy
                                       const FingerSeatingOptions& options) {
   const SceneLevel& surface = scene.level(0);
   const ContactSamples& samples = gripper.contact_samples(0);
-  const Eigen::Matrix3Xd p_GP = gripper.ContactPointsAtWidth(0, fit.width);
-  const Eigen::Isometry3d X_GC = fit.X_CG.inverse();
-  const double cos_facing = std::cos(options.max_normal_angle);
-  const double radius = std::hypot(options.lateral_radius, options.max_depth);
-  // Per finger (side −1, +1): how deep each sample's face lies behind the surface under it.
+  // Per sample: how deep its face lies behind the surface under it.
+  std::vector<double> deepest(static_cast<size_t>(samples.size()), 0.0);
+  ForEachPointUnderSamples(gripper, surface, fit, options.lateral_radius, options.max_depth,
+                           options.max_normal_angle, [&](int s, int, double along) {
+                             if (along < 0.0) {
+                               deepest[static_cast<size_t>(s)] =
+                                   std::max(deepest[static_cast<size_t>(s)], -along);
+                             }
+                           });
+  // Per finger (side −1, +1): the depths beyond the noise the sensor leaves along the approach.
   std::array<std::vector<double>, 2> depths;
   for (int s = 0; s < samples.size(); ++s) {
-    const Eigen::Vector3d c_C = fit.X_CG * Eigen::Vector3d(p_GP.col(s));
-    const Eigen::Vector3d n = samples.n_G.col(s);  // Toward the part.
-    double deepest = 0.0;
-    for (const Neighbor& nb : surface.index.WithinRadius(c_C, radius)) {
-      const Eigen::Vector3d d =
-          X_GC * Eigen::Vector3d(surface.points.col(nb.index)) - Eigen::Vector3d(p_GP.col(s));
-      const double along = d.dot(n);  // < 0: the surface point is behind the face.
-      if (along >= 0.0 || (d - along * n).norm() > options.lateral_radius) continue;
-      const Eigen::Vector3d normal_G =
-          X_GC.linear() * Eigen::Vector3d(surface.normals.col(nb.index));
-      if (-normal_G.dot(n) < cos_facing) continue;
-      deepest = std::max(deepest, -along);
-    }
-    deepest -= options.noise_sigmas * options.noise * std::abs(n.z());
-    if (deepest > 0.0) depths[samples.side(s) < 0 ? 0 : 1].push_back(deepest);
+    const double depth = deepest[static_cast<size_t>(s)] -
+                         options.noise_sigmas * options.noise * std::abs(samples.n_G(2, s));
+    if (depth > 0.0) depths[samples.side(s) < 0 ? 0 : 1].push_back(depth);
   }
   std::array<double, 2> out = {0.0, 0.0};
   for (int f = 0; f < 2; ++f) {
@@ -53,11 +48,7 @@ absl::StatusOr<IsfResult> SeatFingers(const GripperModel& gripper, const ScenePy
   const double width = fit.width + sign * (out[0] + out[1]);
   Eigen::Isometry3d X_CG = fit.X_CG;
   X_CG.translation() += (sign * 0.5 * (out[1] - out[0])) * fit.X_CG.linear().col(1);
-  const double clamped = std::clamp(width, gripper.min_width(), gripper.max_width());
-  IsfResult seated = RescoreMovedFit(gripper, scene, fit, X_CG, clamped, isf_options);
-  if (!seated.ok()) return fit;
-  seated.width_at_limit = width != clamped;
-  return seated;
+  return MovedFitOrKept(gripper, scene, fit, X_CG, width, isf_options);
 }
 
 }  // namespace fitgrasp
