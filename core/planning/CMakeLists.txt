@@ -10,6 +10,7 @@ fitgrasp_add_library(fitgrasp_planning
     planner_overrides.cc
     kmeans.cc
     mesh_volume.cc
+    pad_alignment.cc
     planning_scene.cc
     side_completion.cc
     surface_under_pads.cc

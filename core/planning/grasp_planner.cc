@@ -85,6 +85,9 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
   if (fit.ok() && fit->ok() && o.max_floor_lift > 0.0 && scene.support_plane()) {
     fit = LiftClearOfFloor(gripper, scene, *fit, o);
   }
+  if (fit.ok() && fit->ok() && o.align_pads) {
+    fit = AlignPadsToFaces(gripper, scene.pyramid(), *fit, o.isf, o.pad_alignment);
+  }
   if (fit.ok() && fit->ok() && o.seat_fingers) {
     FingerSeatingOptions seating;
     seating.noise = scene.floor_noise();
@@ -467,6 +470,7 @@ absl::Status Validate(const PlannerOptions& o) {
     return absl::InvalidArgumentError("collision.approach_distance and closing_steps must be >= 0");
   }
   FITGRASP_RETURN_IF_ERROR(Validate(o.isf));
+  FITGRASP_RETURN_IF_ERROR(Validate(o.pad_alignment));
   return Validate(o.scene);
 }
 
@@ -478,6 +482,9 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
                                               Explorer* explorer) const {
   FITGRASP_RETURN_IF_ERROR(Validate(request.options));
   PlannerOptions o = request.options;
+  // A tool set's settings reach every gripper in it: fingertips that are not flat pads keep
+  // their fits as ISF left them.
+  o.align_pads = o.align_pads && HasFlatPads(gripper);
   Clock::time_point deadline = control.start + std::chrono::duration_cast<Clock::duration>(
                                                    std::chrono::duration<double>(o.time_budget_s));
   if (control.deadline) deadline = std::min(deadline, *control.deadline);

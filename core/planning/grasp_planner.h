@@ -21,6 +21,7 @@
 #include "core/planning/explorer.h"
 #include "core/planning/grasp_candidate.h"
 #include "core/planning/grasp_collision_checker.h"
+#include "core/planning/pad_alignment.h"
 #include "core/planning/planning_scene.h"
 
 namespace fitgrasp {
@@ -80,6 +81,12 @@ struct PlannerOptions {
   /// grasps passed over plan seeds 1-3 without it, 29 of 30 with it). BM_PlanSingleObject
   /// takes 19.2-20.5 ms without it, 21.2-22.3 ms with it (medians, two runs).
   bool seat_fingers = false;
+  /// Turn flat pads parallel to the least-squares planes of the faces under them after fitting,
+  /// before seating (AlignPadsToFaces; grippers without flat pads are left as they are). Off by
+  /// default; grippers/flat_pad, thin_pad and plate turn it on (their parts on the 40
+  /// single-object scenes, scene seeds 11 / 12 / 13, plan seed 1: docs/planner.md).
+  bool align_pads = false;
+  PadAlignmentOptions pad_alignment = {};
   FreeRotationOptions free_rotation = {};
   /// Past the paper: a fit with a free rotation (a shaft in a groove) is a family of equally
   /// good grasps. Besides the aligned member, the planner checks members tilted about the free

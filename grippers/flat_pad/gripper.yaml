@@ -39,5 +39,6 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   seed_centre_steps: 3      # start the open jaws around a small part's middle
   floor_clearance_sigmas: 3 # the pads reach down beside flat parts: stay above the floor noise
   seat_fingers: 1           # a plane pad on a round part sinks in when fitted: seat it on contact
+  align_pads: 1             # turn the pads onto the faces' planes first: ISF leaves them 3-13° off
   free_rotation_max_ratio: 0.6  # a pad turns in its own plane almost freely on a wall strip
   free_translation_slide_step: 0 # slid pads: no part gained 10 grasps, fewer passed (docs/planner.md)

@@ -41,6 +41,7 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   seed_centre_steps: 3      # start the open jaws around a small part's middle
   floor_clearance_sigmas: 3 # the pads reach down beside flat parts: stay above the floor noise
   seat_fingers: 1           # a plane pad on a round part sinks in when fitted: seat it on contact
+  align_pads: 1             # turn the pads onto the faces' planes first: ISF leaves them 3-13° off
   free_rotation_max_ratio: 0.6  # a pad turns in its own plane almost freely on a wall strip
   max_floor_lift: 0.012     # ISF sinks the low pads up to 12 mm into the floor beside a flat bar
   free_translation_slide_step: 0.0052  # slides just over dedup's 5 mm, as grippers/pin

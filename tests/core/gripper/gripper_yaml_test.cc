@@ -129,14 +129,16 @@ TEST(GripperYamlTest, FlatPadGripperLoadsFromItsFolderWithItsPlannerDefaults) {
       EXPECT_NEAR(pad.vertices(1, v), side * 0.010, 1e-7);
   }
   const auto& defaults = model->spec().planner_defaults;
-  ASSERT_EQ(defaults.size(), 6u);
+  ASSERT_EQ(defaults.size(), 7u);
   EXPECT_EQ(defaults[0].name, "side_completion");
   EXPECT_DOUBLE_EQ(defaults[0].value, 1.0);
   EXPECT_THAT(defaults[0].where, HasSubstr("grippers/flat_pad/gripper.yaml:"));
   EXPECT_EQ(defaults[3].name, "seat_fingers");
   EXPECT_DOUBLE_EQ(defaults[3].value, 1.0);
-  EXPECT_EQ(defaults[5].name, "free_translation_slide_step");
-  EXPECT_DOUBLE_EQ(defaults[5].value, 0.0);
+  EXPECT_EQ(defaults[4].name, "align_pads");
+  EXPECT_DOUBLE_EQ(defaults[4].value, 1.0);
+  EXPECT_EQ(defaults[6].name, "free_translation_slide_step");
+  EXPECT_DOUBLE_EQ(defaults[6].value, 0.0);
 }
 
 TEST(GripperYamlTest, BoreGripperIsAnInternalGripThatApproachesClosed) {

@@ -696,6 +696,31 @@ TEST(GraspPlannerTest, BadRankingOptionsAreErrorsNamingTheValue) {
       ::testing::AllOf(::testing::HasSubstr("max_squeeze_angle"), ::testing::HasSubstr("-0.1")));
 }
 
+TEST(GraspPlannerTest, PadAlignmentLeavesCurvedFingertipsAndRefusesBadTurns) {
+  const GraspPlanner planner;
+  PlanRequest grooves = ShaftRequest();
+  grooves.options.align_pads = true;
+  PlanRequest wide_turn = ShaftRequest();
+  wide_turn.options.align_pads = true;
+  wide_turn.options.pad_alignment.max_turn = 2.0;
+
+  const auto plain = planner.Plan(DefaultGripper(), DefaultVolume(), ShaftRequest());
+  const auto curved = planner.Plan(DefaultGripper(), DefaultVolume(), grooves);
+  const auto turn = planner.Plan(DefaultGripper(), DefaultVolume(), wide_turn);
+
+  // The groove gripper has no flat pads: its plan is the one without the setting.
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  ASSERT_TRUE(curved.ok()) << curved.status();
+  ASSERT_EQ(curved->grasps.size(), plain->grasps.size());
+  for (size_t i = 0; i < plain->grasps.size(); ++i) {
+    EXPECT_TRUE(curved->grasps[i].X_CG.isApprox(plain->grasps[i].X_CG)) << "grasp " << i;
+  }
+  EXPECT_EQ(turn.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(
+      std::string(turn.status().message()),
+      ::testing::AllOf(::testing::HasSubstr("align_pads_max_turn"), ::testing::HasSubstr("2")));
+}
+
 TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
   const GraspPlanner planner;
   PlanRequest negative_step = ShaftRequest();
