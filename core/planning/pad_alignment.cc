@@ -49,6 +49,10 @@ std::optional<Face> FitFace(const SceneLevel& surface, std::vector<int> indices,
   covariance /= static_cast<double>(indices.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(covariance);  // Ascending.
   if (!(eig.eigenvalues()(1) >= options.min_spread * options.min_spread)) return std::nullopt;
+  if (options.max_face_rms > 0.0 &&
+      !(eig.eigenvalues()(0) <= options.max_face_rms * options.max_face_rms)) {
+    return std::nullopt;
+  }
   Eigen::Vector3d normal = eig.eigenvectors().col(0);
   if (normal.dot(pad_normal_C) > 0.0) normal = -normal;  // The face looks at the pad.
   return Face{mean, normal};
@@ -66,10 +70,10 @@ absl::Status Validate(const PadAlignmentOptions& o) {
     return absl::InvalidArgumentError(absl::StrCat(
         "pad alignment max_normal_angle must be in (0, pi/2] rad, got ", o.max_normal_angle));
   }
-  if (o.min_points < 3 || !(o.min_spread >= 0.0)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("pad alignment min_points must be >= 3 and min_spread >= 0, got ",
-                     o.min_points, " and ", o.min_spread));
+  if (o.min_points < 3 || !(o.min_spread >= 0.0) || !(o.max_face_rms >= 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "pad alignment min_points must be >= 3, min_spread and max_face_rms >= 0, got ",
+        o.min_points, ", ", o.min_spread, " and ", o.max_face_rms));
   }
   if (!(o.max_turn >= 0.0 && o.max_turn <= std::numbers::pi / 2.0)) {
     return absl::InvalidArgumentError(

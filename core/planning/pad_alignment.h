@@ -27,6 +27,11 @@ struct PadAlignmentOptions {
   /// strip of points along one edge does not say how the face is turned. 1 mm admits the
   /// 5 mm-tall plate pads (a face as tall as the pad spreads 1.4 mm); 2 mm left them unturned.
   double min_spread = 0.001;
+  /// ... and lying within this RMS of their least-squares plane (0 = any): the points under a
+  /// pad on a round flange or a stem's top edge are no plane, and turning onto their tangent
+  /// plane cost grasps (the flange nut 10 → 8 grasps, 5 passing, on the bench's drop); seating
+  /// alone serves them.
+  double max_face_rms = 0.0005;
   /// A fit whose pads would turn by more than this is left as it is (the points under them are
   /// then not the faces the fit was made on).
   double max_turn = 0.3490658503988659;  // 20°

@@ -116,6 +116,27 @@ TEST_F(PadAlignmentTest, FacesTooNarrowToShowTheirTurnLeaveTheFit) {
   EXPECT_TRUE(aligned->X_CG.isApprox(turned.X_CG));
 }
 
+TEST_F(PadAlignmentTest, PadsOnARoundPartAreLeftToSeating) {
+  // A 20 mm round part standing along the approach axis between the pads: the points under each
+  // pad curve 2–4 mm away from its tangent line, no plane.
+  const ScenePyramid round =
+      *ScenePyramid::Build(testing::SampleMesh(testing::CylinderAlongX(0.010, 0.030), 0.0005,
+                                               Pose({0, 0, 0}, {0, std::numbers::pi / 2.0, 0})));
+  const Eigen::Isometry3d X_CG = Pose({0.0, 0.0, 0.0}, {0, 0, 5.0 * kDegree});
+  const IsfResult fit = EvaluateFit(gripper_, round, X_CG, 0.021);
+  ASSERT_TRUE(fit.ok()) << fit.reason;
+
+  const absl::StatusOr<IsfResult> kept = AlignPadsToFaces(gripper_, round, fit, {});
+  PadAlignmentOptions any_face;
+  any_face.max_face_rms = 0.0;
+  const absl::StatusOr<IsfResult> turned = AlignPadsToFaces(gripper_, round, fit, {}, any_face);
+
+  ASSERT_TRUE(kept.ok()) << kept.status();
+  EXPECT_TRUE(kept->X_CG.isApprox(fit.X_CG));
+  ASSERT_TRUE(turned.ok()) << turned.status();
+  EXPECT_FALSE(turned->X_CG.isApprox(fit.X_CG));
+}
+
 TEST_F(PadAlignmentTest, CurvedFingertipsAndBadOptionsAreErrorsNamingThem) {
   EXPECT_TRUE(HasFlatPads(gripper_));
   EXPECT_FALSE(HasFlatPads(testing::DefaultGripper()));
@@ -134,6 +155,9 @@ TEST_F(PadAlignmentTest, CurvedFingertipsAndBadOptionsAreErrorsNamingThem) {
   bad = {};
   bad.min_points = 2;
   EXPECT_EQ(Validate(bad).code(), absl::StatusCode::kInvalidArgument);
+  bad = {};
+  bad.max_face_rms = -0.001;
+  EXPECT_NE(std::string(Validate(bad).message()).find("-0.001"), std::string::npos);
 }
 
 }  // namespace
