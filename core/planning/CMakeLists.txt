@@ -2,6 +2,7 @@
 fitgrasp_add_library(fitgrasp_planning
   SOURCES
     baseline_explorer.cc
+    bin_collision.cc
     bin_model.cc
     explorer.cc
     finger_seating.cc
@@ -15,4 +16,4 @@ fitgrasp_add_library(fitgrasp_planning
     side_completion.cc
     surface_under_pads.cc
     tool_set_planner.cc
-  PUBLIC_DEPS fitgrasp_fitting fitgrasp_common)
+  PUBLIC_DEPS fitgrasp_fitting fitgrasp_collision fitgrasp_common)

@@ -76,6 +76,12 @@ absl::StatusOr<GripperCollisionVolume> GripperCollisionVolume::Create(const Grip
   for (const GripperCylinder& c : spec.wrist_cylinders) {
     if (absl::Status s = add("wrist:" + c.name, -1, MeshOfCylinder(c), nullptr); !s.ok()) return s;
   }
+  auto solids = GripperCollisionModel::Create(gripper);
+  if (!solids.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("gripper '", spec.name, "': ", solids.status().message()));
+  }
+  v.solids_ = std::make_shared<const GripperCollisionModel>(*std::move(solids));
   return v;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/collision/gripper_collision.h"
 #include "core/geometry/point_cloud.h"
 #include "core/gripper/gripper_model.h"
 #include "core/planning/mesh_volume.h"
@@ -55,16 +57,19 @@ class GripperCollisionVolume {
     const TriangleMesh* contact = nullptr;  ///< Contact faces (fingers only), at reference width.
   };
 
-  /// Errors: kInvalidArgument when a part mesh cannot be made a volume.
+  /// Errors: kInvalidArgument when a part mesh cannot be made a volume (or an FCL model).
   static absl::StatusOr<GripperCollisionVolume> Create(const GripperModel& gripper);
 
   const std::vector<Part>& parts() const { return parts_; }
   const GripperModel& gripper() const { return *gripper_; }
+  /// The same parts as exact FCL solids, for tests against models (the bin) rather than points.
+  const GripperCollisionModel& solids() const { return *solids_; }
 
  private:
   GripperCollisionVolume() = default;
   const GripperModel* gripper_ = nullptr;  // Not owned; must outlive this object.
   std::vector<Part> parts_;
+  std::shared_ptr<const GripperCollisionModel> solids_;  // Shared by copies (immutable).
 };
 
 /// Obstacle points (scene cloud plus sampled bin surfaces) in the scene frame C, bucketed on a

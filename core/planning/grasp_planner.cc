@@ -170,6 +170,16 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
     e.regret = Regret(fit_term, true, false);
     return e;
   }
+  if (const BinCollisionChecker* bin = scene.bin_solids(); bin != nullptr) {
+    const CollisionVerdict hit = bin->Check(collision.solids(), fit->X_CG, fit->width,
+                                            g.pregrasp_width, collision_options.approach_distance);
+    if (!hit.collision_free) {
+      g.collision_free = false;
+      e.reason = absl::StrCat("bin_collision:", hit.phase, ":", hit.part);
+      e.regret = Regret(fit_term, true, false);
+      return e;
+    }
+  }
   if (collision_options.approach_margin > 0.0) {
     g.clear_approach = scene.obstacles()
                            .CheckApproach(collision, fit->X_CG, fit->width, collision_options)
@@ -392,6 +402,9 @@ std::string Describe(const std::string& reason) {
   if (reason == "outside_roi") return "fits fall outside the region of interest";
   if (reason == "unreachable") return "fits lie outside the approach cone or workspace";
   if (reason.rfind("collision:", 0) == 0) return "every fit collides (" + reason.substr(10) + ")";
+  if (reason.rfind("bin_collision:", 0) == 0) {
+    return "every fit hits the bin (" + reason.substr(14) + ")";
+  }
   return reason;
 }
 

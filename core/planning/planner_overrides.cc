@@ -151,6 +151,8 @@ const std::vector<Entry>& Entries() {
                     "grasps whose approach is not clear by this much across it rank last, m"),
       FITGRASP_INT("collision_min_points", collision.min_points, 1, 1000,
                    "obstacle points needed inside a part to call it a collision"),
+      FITGRASP_REAL("bin_wall_clearance", scene.bin_collision.wall_clearance, 0.0, 0.02,
+                    "gap kept to the bin's walls and rims, tested as solids, m"),
       FITGRASP_REAL("scene_voxel", scene.voxel, 0.0, 0.05, "voxel the cloud is thinned on, m"),
       FITGRASP_FLAG("fit_bin_contents_only", scene.fit_bin_contents_only,
                     "with a bin model, fit only the bin's contents (0/1)"),

@@ -86,6 +86,9 @@ absl::Status Validate(const ScenePreparationOptions& o) {
     return absl::InvalidArgumentError(
         "scene.bin_sample_spacing and scene.obstacle_cell must be > 0");
   }
+  if (absl::Status s = Validate(o.bin_collision); !s.ok()) {
+    return absl::InvalidArgumentError(absl::StrFormat("scene.%s", s.message()));
+  }
   return absl::OkStatus();
 }
 
@@ -292,6 +295,12 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                       *std::move(checker));
   scene.roi_ = roi_C;
   scene.bin_ = bin;
+  if (bin) {
+    absl::StatusOr<BinCollisionChecker> solids =
+        BinCollisionChecker::Create(*bin, options.bin_collision);
+    if (!solids.ok()) return solids.status();
+    scene.bin_solids_ = *std::move(solids);
+  }
   scene.X_BC_ = X_BC;
   scene.bin_wall_margin_ = options.bin_wall_margin;
   scene.bin_height_margin_ = options.bin_height_margin;

@@ -10,6 +10,7 @@
 #include "core/geometry/normal_estimation.h"
 #include "core/geometry/plane_segmentation.h"
 #include "core/geometry/point_cloud.h"
+#include "core/planning/bin_collision.h"
 #include "core/planning/bin_model.h"
 #include "core/planning/grasp_collision_checker.h"
 #include "core/planning/side_completion.h"
@@ -24,7 +25,10 @@ struct ScenePreparationOptions {
   NormalEstimationOptions normals = {};  ///< Used when the request has no normals.
   ScenePyramidOptions pyramid = {};
   double bin_sample_spacing = 0.003;  ///< Spacing of the bin-model obstacle samples, metres.
-  double obstacle_cell = 0.008;       ///< Collision grid cell, metres.
+  /// With a bin model, every accepted grasp is also tested against its walls and floor as
+  /// solids (the samples above miss a part a millimetre into a wall).
+  BinCollisionOptions bin_collision = {};
+  double obstacle_cell = 0.008;  ///< Collision grid cell, metres.
   /// Leave the dominant plane (bin floor, table) out of the seeding region: a floor is never
   /// grasped, and k-means centres there waste ISF runs. It stays an obstacle (and, with
   /// isf_floor_band = 0, an ISF surface).
@@ -119,6 +123,8 @@ class PlanningScene {
   bool InRegion(const Eigen::Vector3d& p_C) const;
   const ScenePyramid& pyramid() const { return pyramid_; }
   const SceneCollisionChecker& obstacles() const { return obstacles_; }
+  /// The bin model's walls and floor as solids; null without a bin model.
+  const BinCollisionChecker* bin_solids() const { return bin_solids_ ? &*bin_solids_ : nullptr; }
   int input_points() const { return input_points_; }
   /// Robust σ of the support plane's points about it, metres (0 without a plane, or with
   /// fewer than 100 points on it): the sensor's depth noise on the floor.
@@ -143,6 +149,7 @@ class PlanningScene {
   std::optional<AlignedBox> roi_;
   ScenePyramid pyramid_;
   SceneCollisionChecker obstacles_;
+  std::optional<BinCollisionChecker> bin_solids_;
   int input_points_ = 0;
   int virtual_points_ = 0;
   double floor_noise_ = 0.0;

@@ -3,19 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "core/gripper/gripper_yaml.h"
+#include "tests/testing/collision_volume.h"
 #include "tests/testing/synthetic.h"
 
 namespace fitgrasp {
 namespace {
 
-using testing::DefaultGripper;
+using testing::DefaultVolume;
 using testing::Pose;
-
-const GripperCollisionVolume& Volume() {
-  static const GripperCollisionVolume* volume =
-      new GripperCollisionVolume(*GripperCollisionVolume::Create(DefaultGripper()));
-  return *volume;
-}
 
 // The gripper at a known pose in C; obstacle points are given in G and mapped to C.
 const Eigen::Isometry3d kX_CG = Pose({0.1, -0.05, 0.5}, {0.2, -0.1, 0.3});
@@ -25,7 +20,7 @@ CollisionVerdict CheckPointsInG(const std::vector<Eigen::Vector3d>& points_G, do
   for (size_t i = 0; i < points_G.size(); ++i)
     points_C.col(static_cast<Eigen::Index>(i)) = kX_CG * points_G[i];
   // One point is enough here: these tests are about the geometry of each phase.
-  return SceneCollisionChecker(points_C).Check(Volume(), kX_CG, width, {.min_points = 1});
+  return SceneCollisionChecker(points_C).Check(DefaultVolume(), kX_CG, width, {.min_points = 1});
 }
 
 TEST(GraspCollisionCheckerTest, PointsBetweenTheFingersAreFree) {
@@ -86,11 +81,11 @@ TEST(GraspCollisionCheckerTest, ApproachMarginFindsANeighbourJustBehindTheOpenFi
   points_C.col(0) = kX_CG * Eigen::Vector3d(0.0, 0.023, -0.008);
   const SceneCollisionChecker checker(points_C);
   auto approach = [&](double margin) {
-    return checker.CheckApproach(Volume(), kX_CG, 0.020,
+    return checker.CheckApproach(DefaultVolume(), kX_CG, 0.020,
                                  {.min_points = 1, .approach_margin = margin});
   };
 
-  EXPECT_TRUE(checker.Check(Volume(), kX_CG, 0.020, {.min_points = 1}).collision_free);
+  EXPECT_TRUE(checker.Check(DefaultVolume(), kX_CG, 0.020, {.min_points = 1}).collision_free);
   EXPECT_TRUE(approach(0.0).collision_free);
   EXPECT_TRUE(approach(0.001).collision_free);
   const CollisionVerdict tight = approach(0.003);
@@ -107,7 +102,7 @@ TEST(GraspCollisionCheckerTest, ASingleOutlierInThePalmDoesNotVetoButThreePoints
     Eigen::Matrix3Xd points_C(3, static_cast<Eigen::Index>(points_G.size()));
     for (size_t i = 0; i < points_G.size(); ++i)
       points_C.col(static_cast<Eigen::Index>(i)) = kX_CG * points_G[i];
-    return SceneCollisionChecker(points_C).Check(Volume(), kX_CG, 0.020, {.min_points = 3});
+    return SceneCollisionChecker(points_C).Check(DefaultVolume(), kX_CG, 0.020, {.min_points = 3});
   };
 
   EXPECT_TRUE(check(one).collision_free);
@@ -123,7 +118,7 @@ TEST(GraspCollisionCheckerTest, WiderJawMovesTheFingersOut) {
 
 // grippers/bore: two blades whose convex outer arcs (apex at |y| = width / 2, z in [-4, 4] mm)
 // open against a bore wall.
-const GripperCollisionVolume& BoreVolume() {
+const GripperCollisionVolume& BoreDefaultVolume() {
   static const GripperModel* bore =
       new GripperModel(*LoadGripper(testing::SourcePath("grippers/bore")));
   static const GripperCollisionVolume* volume =
@@ -137,7 +132,7 @@ CollisionVerdict CheckBorePointsInG(const std::vector<Eigen::Vector3d>& points_G
   for (size_t i = 0; i < points_G.size(); ++i)
     points_C.col(static_cast<Eigen::Index>(i)) = kX_CG * points_G[i];
   return SceneCollisionChecker(points_C).Check(
-      BoreVolume(), kX_CG, width, {.min_points = 1, .contact_allowance = contact_allowance});
+      BoreDefaultVolume(), kX_CG, width, {.min_points = 1, .contact_allowance = contact_allowance});
 }
 
 TEST(GraspCollisionCheckerTest, BoreBladesApproachClosedAndOpenOntoTheWall) {

@@ -15,6 +15,7 @@
 
 #include "core/gripper/gripper_yaml.h"
 #include "core/planning/planner_overrides.h"
+#include "tests/testing/collision_volume.h"
 #include "tests/testing/status_matchers.h"
 #include "tests/testing/synthetic.h"
 
@@ -22,12 +23,7 @@ namespace fitgrasp {
 namespace {
 
 using testing::DefaultGripper;
-
-const GripperCollisionVolume& DefaultVolume() {
-  static const GripperCollisionVolume* volume =
-      new GripperCollisionVolume(*GripperCollisionVolume::Create(DefaultGripper()));
-  return *volume;
-}
+using testing::DefaultVolume;
 
 PlanRequest ShaftRequest(uint64_t seed = 7) {
   PlanRequest request;
@@ -78,6 +74,30 @@ TEST(GraspPlannerTest, WithABinModelGraspsApproachAlongTheBinsDownAxis) {
     EXPECT_NEAR(std::acos(std::min(1.0, g.approach_C.dot(down_C))), std::abs(g.family_tilt), 0.15)
         << "approach " << g.approach_C.transpose() << ", tilt " << g.family_tilt;
   }
+}
+
+TEST(GraspPlannerTest, GraspsKeepTheirWallClearanceToTheBinModel) {
+  // The shaft in a bin 76 mm across it: the 70 mm palm (across the jaw, so across the shaft)
+  // has 3 mm to either wall when centred over the shaft.
+  PlanRequest request = ShaftRequest();
+  BinModel bin = testing::BinOnTable();
+  bin.inner_size = {0.25, 0.076};
+  request.bin = bin;
+  const GraspPlanner planner;
+
+  const auto close = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+  request.options.scene.bin_collision.wall_clearance = 0.005;
+  const auto kept_off = planner.Plan(DefaultGripper(), DefaultVolume(), request);
+
+  ASSERT_TRUE(close.ok() && kept_off.ok());
+  EXPECT_GE(close->grasps.size(), 1u) << close->no_grasp_reason;
+  EXPECT_TRUE(kept_off->grasps.empty());
+  EXPECT_THAT(kept_off->no_grasp_reason, ::testing::HasSubstr("every fit hits the bin"));
+  int bin_hits = 0;
+  for (const auto& [reason, count] : kept_off->rejections) {
+    if (reason.rfind("bin_collision:", 0) == 0) bin_hits += count;
+  }
+  EXPECT_GT(bin_hits, 0);
 }
 
 TEST(GraspPlannerTest, AShaftInAGrooveAlsoGivesTiltedMembersOfItsFreeRotation) {
