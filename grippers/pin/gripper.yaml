@@ -43,5 +43,7 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   align_to_shaft_axis: 1    # turn fits onto the pin's axis as the cloud shows it, as grippers/default (docs/planner.md)
   floor_clearance_sigmas: 3 # tips 2.5 mm above the floor: keep them 3 floor-noise sigmas clear, as the pads
                             # (dowel pin: 91 of 200 fits refused, fingers on the approach -> 10 grasps in 4 runs)
+  seat_fingers: 1           # stop each groove where it touches, as grippers/default: the hidden underside let fits
+                            # sink 1.2-1.7 mm into the pin (seeds 1-3 x scene seeds 11-13: 198 -> 211 of 235 passing)
   free_translation_slide_step: 0.0052  # slide members just over dedup's 5 mm: 31 mm of a 45 mm dowel gives 7 places
                                        # (dowel 19 -> 23 grasps, clevis 27 -> 29 of 30 passing, seeds 1-3)
