@@ -137,7 +137,7 @@ void AddPinsAndBolts(std::vector<Entry>* e) {
                                 -27.5);
                 }});
   e->push_back({{"hex_bolt_m12_l50", "hexagon bolt M12 x 50", "bolt",
-                 Feature("head across flats 19 mm", {0, 0, -21}, kX, 19)},
+                 Feature("shank diameter 12 mm", {0, 0, 5}, kX, 12)},
                 [] {
                   return StackSections({{-25, Capped(Hex(19), 10.4), {}},
                                         {-24.4, Hex(19), {}},
@@ -421,17 +421,18 @@ std::vector<Entry> BuildCatalogue() {
   // gripper's blades; everything else is held by its flat sides, which the flat-pad fingertips
   // are made for. (The M12 flange nut's 12 mm bore left the blades without force closure in 8
   // of 10 grasps: flat pads.)
-  // The 12-14 mm pins and the M12 carriage bolt's shank sit in the pin gripper's 7 mm-radius
+  // The 12-14 mm pins and the M12 bolts' shanks sit in the pin gripper's 7 mm-radius
   // grooves (the 20 mm grooves held them on a strip; the carriage bolt 7, 8, 8 grasps there
   // against 10, 10, 10 in the pin grooves, plan seeds 1-3, 22 of 30 passing; 17 of 30 since the
   // pin grooves keep three floor-noise sigmas above the floor, 29 and 30 on scene seeds 12 and 13,
-  // docs/planner.md). The M12 hex bolt
-  // stays in the 20 mm grooves: 13 of 13 passing there, 15 of 21 in the pin grooves. Plates,
+  // docs/planner.md). The M12 hex bolt too, since the pin grooves are seated on contact: over
+  // scene seeds 11-13 and plan seeds 1-3 they gave it 65 grasps with 56 passing, the 20 mm
+  // grooves 39 with 28 (on seed 11 alone 26 with 24 against 13 with 13). Plates,
   // bars and short hexagons lying flat are held by the plate gripper's 5 mm pads, low enough to
   // keep contact above the floor.
   const std::set<std::string> grooved_categories = {"shaft", "stepped_shaft", "pin", "bolt"};
   const std::set<std::string> pin_ids = {"dowel_pin_d12_l45", "clevis_pin_d14_l55",
-                                         "carriage_bolt_m12_l60"};
+                                         "carriage_bolt_m12_l60", "hex_bolt_m12_l50"};
   // The 20 mm square tube too, though it lies on a side 20 mm tall: over scene seeds 11-13 and
   // plan seeds 1-3 the plate pads gave it 90 grasps with 85 passing, the flat pads 85 with 72.
   const std::set<std::string> plate_ids = {"flat_bar_60x20x6", "link_plate_70x22x8",
