@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/render/label_layout.h"
 
 namespace fitgrasp {
 namespace {
@@ -56,6 +60,56 @@ PinholeView FitView(const PointCloud& cloud, int max_width, int max_height) {
   v.cy = 0.5 * v.height - f * 0.5 * (y_min + y_max);
   return v;
 }
+
+namespace {
+
+// Rank numbers (and, when the grasps come from several grippers, the gripper's name) beside
+// the first `n` grasps, best first, where they do not cover one another (PlaceLabels); a label
+// moved off its place gets a thin line to its grasp. Drawn last, over every outline.
+void DrawLabels(cv::Mat& image, const PinholeView& view,
+                const std::vector<const GripperModel*>& grippers,
+                const std::vector<GraspCandidate>& grasps, int n,
+                const GraspRenderOptions& options) {
+  constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+  constexpr double kScale = 0.5;
+  const bool several = std::any_of(grasps.begin(), grasps.begin() + n,
+                                   [&](const auto& g) { return g.tool != grasps.front().tool; });
+  std::vector<std::string> texts;
+  std::vector<Eigen::Vector2d> anchors, sizes;
+  std::vector<int> baselines;
+  for (int k = 0; k < n; ++k) {
+    const GraspCandidate& g = grasps[static_cast<size_t>(k)];
+    const auto c = Project(view, g.X_CG.translation());
+    if (!c) continue;
+    const std::string& name = grippers[static_cast<size_t>(g.tool)]->name();
+    texts.push_back(options.name_tools && several ? absl::StrCat(k, " ", name) : std::to_string(k));
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(texts.back(), kFont, kScale, 1, &baseline);
+    anchors.emplace_back(c->x, c->y);
+    sizes.emplace_back(size.width + 2, size.height + baseline + 2);
+    baselines.push_back(baseline);
+  }
+  const std::vector<LabelBox> boxes = PlaceLabels(anchors, sizes, view.width, view.height);
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    const Eigen::Vector2d& tl = boxes[i].top_left;
+    const Eigen::Vector2d& a = anchors[i];
+    const Eigen::Vector2d box_centre = tl + 0.5 * boxes[i].size;
+    if ((box_centre - a).norm() > 0.5 * boxes[i].size.norm() + 8.0) {
+      const Eigen::Vector2d end(std::clamp(a.x(), tl.x(), tl.x() + boxes[i].size.x()),
+                                std::clamp(a.y(), tl.y(), tl.y() + boxes[i].size.y()));
+      cv::line(image, cv::Point2d(a.x(), a.y()), cv::Point2d(end.x(), end.y()),
+               cv::Scalar(200, 200, 200), 1, cv::LINE_AA);
+    }
+    // On a dark box: white text over the green and yellow outlines is hard to read.
+    cv::rectangle(image, cv::Point2d(tl.x(), tl.y()),
+                  cv::Point2d(tl.x() + boxes[i].size.x(), tl.y() + boxes[i].size.y()),
+                  cv::Scalar(30, 30, 30), cv::FILLED);
+    const cv::Point2d origin(tl.x() + 1, tl.y() + boxes[i].size.y() - 1 - baselines[i]);
+    cv::putText(image, texts[i], origin, kFont, kScale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
+}
+
+}  // namespace
 
 absl::Status RenderGrasps(const PointCloud& cloud, const GripperModel& gripper,
                           const std::vector<GraspCandidate>& grasps, const PinholeView& view,
@@ -128,14 +182,9 @@ absl::Status RenderGrasps(const PointCloud& cloud, const std::vector<const Gripp
       DrawPart(image, view, MeshOfBox(b), g.X_CG, color, 1);
     if (auto c = Project(view, g.X_CG.translation())) {
       cv::circle(image, *c, 3, cv::Scalar(255, 255, 255), -1, cv::LINE_AA);
-      if (options.labels) {
-        const std::string label =
-            options.name_tools ? absl::StrCat(k, " ", gripper.name()) : std::to_string(k);
-        cv::putText(image, label, *c + cv::Point2d(6, -6), cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                    cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
-      }
     }
   }
+  if (options.labels) DrawLabels(image, view, grippers, grasps, n, options);
   if (!options.title.empty()) {
     cv::rectangle(image, cv::Rect(0, 0, view.width, 22), cv::Scalar(30, 30, 30), cv::FILLED);
     cv::putText(image, options.title, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.5,
