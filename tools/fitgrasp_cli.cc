@@ -34,6 +34,7 @@
 #include "core/geometry/normal_estimation.h"
 #include "core/gripper/gripper_yaml.h"
 #include "core/planning/grasp_planner.h"
+#include "core/planning/pad_alignment.h"
 #include "core/planning/planner_overrides.h"
 #include "core/planning/tool_set_planner.h"
 #include "core/render/grasp_render.h"
@@ -298,8 +299,18 @@ absl::StatusOr<PlannerOptions> OptionsFor(const GripperModel& gripper, const Pla
   options.max_grasps = args.max_grasps;
   options.max_isf_runs = args.max_isf_runs;
   options.time_budget_s = args.time_budget_s;
+  bool align_pads_asked = false;
   for (const std::string& assignment : args.overrides) {
     if (absl::Status s = ApplyPlannerOverride(assignment, &options); !s.ok()) return s;
+    align_pads_asked = align_pads_asked || assignment.rfind("align_pads=", 0) == 0;
+  }
+  // A tool set's --set reaches every gripper; say which ones the pad alignment cannot serve
+  // rather than skip them unseen (the planner leaves curved fingertips as they are).
+  if (align_pads_asked && options.align_pads && !HasFlatPads(gripper)) {
+    std::fprintf(stderr,
+                 "fitgrasp: note: gripper '%s' has curved contact faces; align_pads leaves its "
+                 "fits as they are\n",
+                 gripper.name().c_str());
   }
   return options;
 }

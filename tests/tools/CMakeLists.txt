@@ -7,3 +7,13 @@ add_test(NAME shipped_meshes_are_generated
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/shipped_meshes
     -P ${CMAKE_CURRENT_SOURCE_DIR}/shipped_meshes.cmake)
+
+# `fitgrasp plan --set align_pads=1` on a tool set says which grippers the pad alignment cannot
+# serve (curved fingertips) instead of skipping them unseen, and names no flat-pad gripper.
+add_test(NAME plan_notes_align_pads_on_curved_fingertips
+  COMMAND fitgrasp plan --scene ${PROJECT_SOURCE_DIR}/data/demo/scene --gripper default,flat_pad
+    --set align_pads=1 --max-isf-runs 8 --quiet)
+set_tests_properties(plan_notes_align_pads_on_curved_fingertips PROPERTIES
+  PASS_REGULAR_EXPRESSION "gripper 'default' has curved contact faces"
+  FAIL_REGULAR_EXPRESSION "gripper 'flat_pad' has curved"
+  ENVIRONMENT "FITGRASP_SOURCE_ROOT=${PROJECT_SOURCE_DIR}")
