@@ -100,10 +100,12 @@ CollisionVerdict BinCollisionChecker::Check(const GripperCollisionModel& gripper
       return hit(part, "approach");
     }
   }
-  // Closing: each finger moves half the width change, so width steps of 2 · step.
+  // Closing, from the jaw open at the grasp (which the sweep, starting a step back, has not
+  // tested) toward the fitted width (tested first): each finger moves half the width change, so
+  // width steps of 2 · step, as fitgrasp-eval closes.
   const double change = approach_width - width;
   const int closing = static_cast<int>(std::ceil(std::abs(change) / (2.0 * step)));
-  for (int k = 1; k < closing; ++k) {
+  for (int k = 0; k < closing; ++k) {
     const double w = approach_width - change * k / closing;
     if (const int part = FirstHit(gripper, X_CG, w, kFingerParts); part >= 0) {
       return hit(part, "closing");

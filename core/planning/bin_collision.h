@@ -38,13 +38,11 @@ class BinCollisionChecker {
                                                     const BinCollisionOptions& options = {});
 
   /// The first hit of the gripper at X_CG: at the fitted `width`; then swept back along −z_G by
-  /// `approach_distance` with the jaw at `approach_width`; then closing from `approach_width` to
-  /// `width` (fingers only). The verdict names the part and the phase ("grasp", "approach",
-  /// "closing"); its point is -1.
+  /// `approach_distance` with the jaw at `approach_width`; then closing at X_CG from
+  /// `approach_width` toward `width` (fingers only). The verdict names the part and the phase
+  /// ("grasp", "approach", "closing"); its point is -1.
   CollisionVerdict Check(const GripperCollisionModel& gripper, const Eigen::Isometry3d& X_CG,
                          double width, double approach_width, double approach_distance) const;
-
-  const BinCollisionOptions& options() const { return options_; }
 
  private:
   BinCollisionChecker() = default;

@@ -99,6 +99,39 @@ TEST(BinCollisionTest, ATiltedApproachThroughTheWallIsAHit) {
   EXPECT_EQ(swept.part, "wrist:adapter");
 }
 
+// Lowest z_B of the finger meshes' vertices with the gripper at X_CG and jaw `width`.
+double FingersMinZ_B(const Eigen::Isometry3d& X_CG, double width) {
+  const GripperCollisionModel& solids = DefaultVolume().solids();
+  double z = 1e9;
+  for (int part = 0; part < solids.num_parts(); ++part) {
+    const GripperPart& p = solids.parts()[static_cast<size_t>(part)];
+    if (p.kind != GripperPartKind::kFinger) continue;
+    const Eigen::Isometry3d X_BP = Bin().X_CB.inverse() * X_CG * solids.X_GP(part, width);
+    z = std::min(z, (X_BP * p.mesh_P.vertices).row(2).minCoeff());
+  }
+  return z;
+}
+
+TEST(BinCollisionTest, AFingerOpenedAtTheGraspIntoTheFloorIsAHit) {
+  // The jaw axis tilted 30° off the floor: opening from 20 to 25 mm lowers one finger by
+  // 1.25 mm, to 22.5 mm (the closing step between) by 0.625 mm. Its lowest vertex stands 0.8 mm
+  // above the floor at the fitted width. The sweep's first pose, 2 mm back along the approach,
+  // lifts it 1.7 mm; only the jaw fully open at the grasp itself reaches into the floor.
+  const Eigen::Vector3d turn(M_PI / 6.0, 0.0, 0.0);
+  Eigen::Isometry3d X_CG = GripperInBin({0.0, 0.0, 0.020}, turn);
+  X_CG = GripperInBin({0.0, 0.0, 0.020 + 0.0008 - FingersMinZ_B(X_CG, 0.020)}, turn);
+  ASSERT_NEAR(FingersMinZ_B(X_CG, 0.020), 0.0008, 1e-9);
+  ASSERT_GT(FingersMinZ_B(X_CG, 0.0225), 0.0);
+  ASSERT_LT(FingersMinZ_B(X_CG, 0.025), 0.0);
+
+  // A 20 mm approach: the full 10 cm would carry the tilted palm into the +y wall.
+  const CollisionVerdict v = Check(X_CG, {}, 0.02);
+
+  EXPECT_FALSE(v.collision_free);
+  EXPECT_EQ(v.phase, "closing") << v.part;
+  EXPECT_EQ(v.part.rfind("finger:", 0), 0u) << v.part;
+}
+
 TEST(BinCollisionTest, FingertipsBelowTheFloorAreAHit) {
   // Groove centre 3 mm above the floor: the fingertips 1.5 mm below it.
   const CollisionVerdict v = Check(GripperInBin({0.0, 0.0, 0.003}, {0, 0, 0}));
