@@ -115,10 +115,9 @@ absl::Status RenderGrasps(const PointCloud& cloud, const GripperModel& gripper,
                           const std::vector<GraspCandidate>& grasps, const PinholeView& view,
                           const std::string& png_path, const GraspRenderOptions& options) {
   std::vector<GraspCandidate> own = grasps;
-  for (GraspCandidate& g : own) g.tool = 0;
-  GraspRenderOptions one = options;
-  one.name_tools = false;
-  return RenderGrasps(cloud, std::vector<const GripperModel*>{&gripper}, own, view, png_path, one);
+  for (GraspCandidate& g : own) g.tool = 0;  // One gripper: the labels name none (DrawLabels).
+  return RenderGrasps(cloud, std::vector<const GripperModel*>{&gripper}, own, view, png_path,
+                      options);
 }
 
 absl::Status RenderGrasps(const PointCloud& cloud, const std::vector<const GripperModel*>& grippers,
