@@ -451,6 +451,10 @@ std::vector<Entry> BuildCatalogue() {
   const std::set<std::string> thin_ids = {"l_profile_40x30x5_w24", "u_channel_40x25x4_w22",
                                           "t_profile_30x30x5_w20", "angle_bracket_40x40x5_w20",
                                           "square_bar_16_l90"};
+  // The hooks and the D-handle curve along a pad: the narrow pads' 4 mm planes stay on their
+  // walls (scene seeds 11-13, plan seed 1: 90 grasps with 83 passing against 66 with 52 for
+  // the flat pads; grippers/narrow_pad/gripper.yaml).
+  const std::set<std::string> narrow_ids = {"j_hook_w12", "s_hook_w8_t14", "d_handle_90"};
   for (Entry& entry : entries) {
     entry.info.grasp.p_OF *= kMm;
     entry.info.grasp.width *= kMm;
@@ -465,6 +469,8 @@ std::vector<Entry> BuildCatalogue() {
       entry.info.gripper = "bore";
     } else if (thin_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "thin_pad";
+    } else if (narrow_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "narrow_pad";
     } else {
       entry.info.gripper = "flat_pad";
     }

@@ -165,7 +165,7 @@ TEST_F(GraspClientServerTest, ListsTheServersGrippers) {
   const auto grippers = client_->ListGrippers();
 
   ASSERT_THAT(grippers, IsOk());
-  ASSERT_EQ(grippers->size(), 6u);  // The six shipped grippers, by name: bore, default, ...
+  ASSERT_EQ(grippers->size(), 7u);  // The seven shipped grippers, by name: bore, default, ...
   EXPECT_EQ((*grippers)[1].name, "default");
   EXPECT_NEAR((*grippers)[1].min_width, 0.010, 1e-12);
 }

@@ -21,18 +21,20 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
 
   const std::vector<GripperInfo> grippers = registry.List();
-  ASSERT_EQ(grippers.size(), 6u);  // grippers/bore, default, flat_pad, pin, plate, thin_pad.
+  ASSERT_EQ(grippers.size(), 7u);  // bore, default, flat_pad, narrow_pad, pin, plate, thin_pad.
   EXPECT_EQ(grippers[0].name, "bore");
   EXPECT_FALSE(grippers[0].is_default);
   EXPECT_EQ(grippers[1].name, "default");
   EXPECT_TRUE(grippers[1].is_default);
   EXPECT_EQ(grippers[2].name, "flat_pad");
   EXPECT_FALSE(grippers[2].is_default);
-  EXPECT_EQ(grippers[3].name, "pin");
-  EXPECT_DOUBLE_EQ(grippers[3].min_width, 0.008);
-  EXPECT_EQ(grippers[4].name, "plate");
-  EXPECT_EQ(grippers[5].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
-  EXPECT_DOUBLE_EQ(grippers[5].min_width, 0.002);
+  EXPECT_EQ(grippers[3].name, "narrow_pad");  // thin_pad's stroke, 4 mm pads.
+  EXPECT_DOUBLE_EQ(grippers[3].min_width, 0.002);
+  EXPECT_EQ(grippers[4].name, "pin");
+  EXPECT_DOUBLE_EQ(grippers[4].min_width, 0.008);
+  EXPECT_EQ(grippers[5].name, "plate");
+  EXPECT_EQ(grippers[6].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
+  EXPECT_DOUBLE_EQ(grippers[6].min_width, 0.002);
   EXPECT_THAT(grippers[1].source, HasSubstr("file:"));
   EXPECT_EQ(grippers[1].sha256.size(), 64u);
   EXPECT_DOUBLE_EQ(grippers[1].max_width, 0.030);
@@ -128,12 +130,12 @@ TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
 
   EXPECT_THAT(registry.Find("vacuum"), StatusIs(absl::StatusCode::kNotFound,
                                                 HasSubstr("unknown gripper 'vacuum' (loaded: "
-                                                          "bore, default, flat_pad, pin, plate, "
-                                                          "thin_pad)")));
-  // No configured default: the only gripper is the default, of six none is.
+                                                          "bore, default, flat_pad, narrow_pad, "
+                                                          "pin, plate, thin_pad)")));
+  // No configured default: the only gripper is the default, of seven none is.
   EXPECT_THAT(one.Find(""), IsOk());
   EXPECT_THAT(registry.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition,
-                                          HasSubstr("no default gripper (6 loaded)")));
+                                          HasSubstr("no default gripper (7 loaded)")));
   EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
@@ -197,6 +198,16 @@ PlanRequest ShippedRequest(const GripperModel& gripper, PointCloud cloud, uint64
   return request;
 }
 
+// Plans `cloud` with the shipped gripper grippers/`name` and its YAML planner defaults.
+absl::StatusOr<PlanResult> PlanWithShipped(const std::string& name, PointCloud cloud, uint64_t seed,
+                                           int max_grasps, int max_isf_runs) {
+  const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/" + name));
+  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
+  const PlanRequest request =
+      ShippedRequest(gripper, std::move(cloud), seed, max_grasps, max_isf_runs);
+  return GraspPlanner().Plan(gripper, volume, request);
+}
+
 TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
   const GripperModel bore = *LoadGripper(testing::SourcePath("grippers/bore"));
   const GripperCollisionVolume volume = *GripperCollisionVolume::Create(bore);
@@ -242,14 +253,9 @@ TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
 // (Plan seeds 1-8 gave 3-6 grasps with the plate pads, 2-4 with flat_pad's; seed 4: 6 and 2.
 // On seed 1 one plate grasp of six came out 22.4 mm wide, on the noisy completed sides.)
 TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
-  const GraspPlanner planner;
   std::map<std::string, int> found;
   for (const std::string name : {"plate", "flat_pad"}) {
-    const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/" + name));
-    const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
-    const PlanRequest request = ShippedRequest(gripper, testing::FlatBarOnTable(), 4, 6, 80);
-
-    const auto result = planner.Plan(gripper, volume, request);
+    const auto result = PlanWithShipped(name, testing::FlatBarOnTable(), 4, 6, 80);
 
     ASSERT_TRUE(result.ok()) << name << ": " << result.status();
     found[name] = static_cast<int>(result->grasps.size());
@@ -267,6 +273,61 @@ TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
   EXPECT_GT(found["plate"], found["flat_pad"]);
   std::printf("flat bar: %d grasps with plate pads, %d with flat_pad's\n", found["plate"],
               found["flat_pad"]);
+}
+
+// An S-hook lying on the table: two half rings of radii 8 and 16 mm (an 8 mm stroke), 14 mm
+// tall, about (0, ±12 mm), the upper one on the −x side, the lower on the +x side; they meet on
+// the camera's axis. Its top face and the table are seen with 0.8 mm of noise, its sides not at
+// all (side completion makes them).
+PointCloud SHookOnTable(uint64_t seed) {
+  const double table_z = 0.5, top_z = 0.486, inner = 0.008, outer = 0.016, step = 0.001;
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> noise(0.0, 0.0008);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -0.035; x <= 0.035; x += step) {
+    for (double y = -0.045; y <= 0.045; y += step) {
+      const double centre_y = x <= 0.0 ? 0.012 : -0.012;
+      const double r = std::hypot(x, y - centre_y);
+      const bool on_hook = r >= inner && r <= outer;
+      p.emplace_back(x, y, (on_hook ? top_z : table_z) + noise(random));
+      n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  PointCloud cloud = testing::CloudFrom(p, n);
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
+// A 10 mm plane pad (grippers/thin_pad) across the hook's 8 mm stroke meets its inner wall at the
+// pad's edges and stands 1.8 mm off it at the middle, so its fits miss the 0.4 mm RMS bound; the
+// 4 mm pads of grippers/narrow_pad stand 0.25 mm off and hold the stroke. Seed 4, 80 ISF runs:
+// 10 grasps with narrow pads; 1 (9.0 mm wide) with thin ones, 32 of whose fits are poor.
+TEST(GraspPlannerTest, NarrowPadsHoldACurvedStrokeThatWiderPadsCannot) {
+  std::map<std::string, int> found;
+  for (const std::string name : {"narrow_pad", "thin_pad"}) {
+    const auto result = PlanWithShipped(name, SHookOnTable(5), 4, 10, 80);
+
+    ASSERT_TRUE(result.ok()) << name << ": " << result.status();
+    found[name] = static_cast<int>(result->grasps.size());
+    for (const GraspCandidate& g : result->grasps) {
+      EXPECT_TRUE(g.collision_free) << name;
+      if (name != "narrow_pad") continue;  // (thin_pad's one grasp: 9.0 mm across.)
+      EXPECT_NEAR(g.width, 0.008, 0.001);  // Across the stroke ...
+      const Eigen::Vector3d& p = g.X_CG.translation();
+      const Eigen::Vector3d centre(0.0, p.x() <= 0.0 ? 0.012 : -0.012, p.z());
+      EXPECT_NEAR((p - centre).norm(), 0.012, 0.002);  // ... on its middle line,
+      const Eigen::Vector3d radial = (p - centre).normalized();
+      EXPECT_GT(std::abs(g.X_CG.linear().col(1).dot(radial)), std::cos(0.35));  // radially.
+    }
+    if (name == "thin_pad") {
+      ASSERT_GT(result->rejections.count("poor_fit"), 0u);
+      EXPECT_GT(result->rejections.at("poor_fit"), 10);
+    }
+  }
+  EXPECT_GE(found["narrow_pad"], 5);
+  EXPECT_GT(found["narrow_pad"], found["thin_pad"]);
+  std::printf("S-hook: %d grasps with narrow pads, %d with thin_pad's\n", found["narrow_pad"],
+              found["thin_pad"]);
 }
 
 // A 4 mm wall, 40 mm long (x) and 20 mm tall, standing on the table (a U-channel's base on its cut
