@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 
 #include "core/collision/gripper_collision.h"
+#include "core/collision/sweep_schedule.h"
 #include "core/common/status_macros.h"
 #include "core/evaluation/force_closure.h"
 #include "core/geometry/mesh_sampling.h"
@@ -186,10 +187,9 @@ void GraspEvaluator::Impl::CheckApproach(const GroundTruthScene& scene,
   const double sign = gripper.release_sign();
   const double allowance = sign * 2.0 * gripper.spec().contact_allowance;
   const double open = verdict->approach_width;
-  const double step = options.sweep_step;
-  const int approach_steps = static_cast<int>(std::ceil(options.approach_distance / step));
-  for (int k = 1; k <= approach_steps; ++k) {
-    const double s = std::min(options.approach_distance, k * step);
+  const SweepSchedule sweep =
+      MakeSweepSchedule(options.approach_distance, options.sweep_step, open, verdict->width, sign);
+  for (const double s : sweep.approach_offsets) {
     const Eigen::Isometry3d X_WGs = verdict->X_WG * Eigen::Translation3d(0.0, 0.0, -s);
     std::vector<CollisionHit> hits =
         Hits(scene, X_WGs, open + allowance, kAllGripperParts, CollisionPhase::kApproach, s);
@@ -199,11 +199,7 @@ void GraspEvaluator::Impl::CheckApproach(const GroundTruthScene& scene,
       break;
     }
   }
-  // Closing: each finger moves by half the width change, so width steps of 2·step.
-  const int closing_steps =
-      static_cast<int>(std::ceil(sign * (open - verdict->width) / (2.0 * step)));
-  for (int k = 0; k < closing_steps; ++k) {
-    const double w = open - sign * 2.0 * step * k;
+  for (const double w : sweep.closing_widths) {
     std::vector<CollisionHit> hits =
         Hits(scene, verdict->X_WG, w + allowance, kFingerParts, CollisionPhase::kClosing, w);
     if (!hits.empty()) {

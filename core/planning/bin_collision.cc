@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 
 #include "core/collision/fcl_mesh.h"
+#include "core/collision/sweep_schedule.h"
 
 namespace fitgrasp {
 
@@ -91,22 +92,19 @@ CollisionVerdict BinCollisionChecker::Check(const GripperCollisionModel& gripper
   if (const int part = FirstHit(gripper, X_CG, width, kAllGripperParts); part >= 0) {
     return hit(part, "grasp");
   }
-  const double step = options_.sweep_step;
-  const int steps = static_cast<int>(std::ceil(approach_distance / step));
-  for (int k = 1; k <= steps; ++k) {
-    const double s = std::min(approach_distance, k * step);
+  // Closing starts from the jaw open at the grasp, which the approach (from a step back) has not
+  // tested, and ends short of the fitted width (tested first); an internal grip's jaw opens
+  // narrower than its width.
+  const SweepSchedule sweep =
+      MakeSweepSchedule(approach_distance, options_.sweep_step, approach_width, width,
+                        approach_width >= width ? 1.0 : -1.0);
+  for (const double s : sweep.approach_offsets) {
     const Eigen::Isometry3d X_CGs = X_CG * Eigen::Translation3d(0.0, 0.0, -s);
     if (const int part = FirstHit(gripper, X_CGs, approach_width, kAllGripperParts); part >= 0) {
       return hit(part, "approach");
     }
   }
-  // Closing, from the jaw open at the grasp (which the sweep, starting a step back, has not
-  // tested) toward the fitted width (tested first): each finger moves half the width change, so
-  // width steps of 2 · step, as fitgrasp-eval closes.
-  const double change = approach_width - width;
-  const int closing = static_cast<int>(std::ceil(std::abs(change) / (2.0 * step)));
-  for (int k = 0; k < closing; ++k) {
-    const double w = approach_width - change * k / closing;
+  for (const double w : sweep.closing_widths) {
     if (const int part = FirstHit(gripper, X_CG, w, kFingerParts); part >= 0) {
       return hit(part, "closing");
     }

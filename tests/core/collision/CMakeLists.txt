@@ -1,3 +1,4 @@
 fitgrasp_add_test(gripper_collision_test DEPS fitgrasp_collision)
 fitgrasp_add_test(winding_number_collision_test SOURCES winding_number_test.cc
   DEPS fitgrasp_collision)
+fitgrasp_add_test(sweep_schedule_test DEPS fitgrasp_collision)
