@@ -315,6 +315,21 @@ absl::StatusOr<PlannerOptions> OptionsFor(const GripperModel& gripper, const Pla
   return options;
 }
 
+// With neither a bin model nor a region of interest the seeds come from the whole cloud: on a
+// room-sized scan (the PCL stereo mug: 0.7-2.6 m deep) they start on walls and furniture and no
+// gripper finds the part. Say so, with the cloud's extent, when it spans more than half a metre.
+void NoteAnUnboundedRegion(const PlanRequest& request) {
+  if (request.bin || request.roi_C || request.cloud.size() == 0) return;
+  const Eigen::Vector3d lo = request.cloud.points.rowwise().minCoeff();
+  const Eigen::Vector3d hi = request.cloud.points.rowwise().maxCoeff();
+  if ((hi - lo).maxCoeff() <= 0.5) return;
+  std::fprintf(stderr,
+               "fitgrasp: note: no bin model and no --roi: seeds are drawn from the whole cloud, "
+               "x %.2f..%.2f, y %.2f..%.2f, z %.2f..%.2f m; pass --roi "
+               "xmin,ymin,zmin,xmax,ymax,zmax to plan on the parts\n",
+               lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
+}
+
 int RunPlan(const PlanArgs& args) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<GripperModel> grippers;
@@ -391,6 +406,7 @@ int RunPlan(const PlanArgs& args) {
     if (!v.ok()) return Fail(v.status());
     request.roi_C = AlignedBox{{(*v)[0], (*v)[1], (*v)[2]}, {(*v)[3], (*v)[4], (*v)[5]}};
   }
+  NoteAnUnboundedRegion(request);
   const int threads = args.threads > 0
                           ? args.threads
                           : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
