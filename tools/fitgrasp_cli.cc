@@ -316,8 +316,9 @@ absl::StatusOr<PlannerOptions> OptionsFor(const GripperModel& gripper, const Pla
 }
 
 // With neither a bin model nor a region of interest the seeds come from the whole cloud: on a
-// room-sized scan (the PCL stereo mug: 0.7-2.6 m deep) they start on walls and furniture and no
-// gripper finds the part. Say so, with the cloud's extent, when it spans more than half a metre.
+// room-sized scan (the PCL stereo mug: 0.69-2.59 m deep) they started on the background up to
+// 2.15 m from the camera, and no gripper found the mug. Say so, with the cloud's extent, when
+// the cloud spans more than half a metre.
 void NoteAnUnboundedRegion(const PlanRequest& request) {
   if (request.bin || request.roi_C || request.cloud.size() == 0) return;
   const Eigen::Vector3d lo = request.cloud.points.rowwise().minCoeff();

@@ -452,7 +452,7 @@ std::vector<Entry> BuildCatalogue() {
                                           "t_profile_30x30x5_w20", "angle_bracket_40x40x5_w20",
                                           "square_bar_16_l90"};
   // The hooks and the D-handle curve along a pad: the narrow pads' 4 mm planes stay on their
-  // walls (scene seeds 11-13, plan seed 1: 90 grasps with 83 passing against 66 with 52 for
+  // walls (scene seeds 11-13, plan seed 1: 88 grasps with 83 passing against 66 with 52 for
   // the flat pads; grippers/narrow_pad/gripper.yaml).
   const std::set<std::string> narrow_ids = {"j_hook_w12", "s_hook_w8_t14", "d_handle_90"};
   for (Entry& entry : entries) {

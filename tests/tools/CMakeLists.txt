@@ -25,9 +25,11 @@ add_test(NAME plan_notes_a_cloud_without_bin_or_roi
   COMMAND fitgrasp plan --cloud ${PROJECT_SOURCE_DIR}/data/demo/scene/cloud.pcd --unit-scale 2
     --max-isf-runs 4 --quiet)
 set_tests_properties(plan_notes_a_cloud_without_bin_or_roi PROPERTIES
-  PASS_REGULAR_EXPRESSION "no bin model and no --roi: seeds are drawn from the whole cloud")
+  PASS_REGULAR_EXPRESSION "no bin model and no --roi: seeds are drawn from the whole cloud"
+  ENVIRONMENT "FITGRASP_SOURCE_ROOT=${PROJECT_SOURCE_DIR}")
 add_test(NAME plan_with_roi_has_no_region_note
   COMMAND fitgrasp plan --cloud ${PROJECT_SOURCE_DIR}/data/demo/scene/cloud.pcd --unit-scale 2
     --roi -0.2,-0.2,1.0,0.2,0.2,1.4 --max-isf-runs 4 --quiet)
 set_tests_properties(plan_with_roi_has_no_region_note PROPERTIES
-  FAIL_REGULAR_EXPRESSION "no bin model and no --roi")
+  FAIL_REGULAR_EXPRESSION "no bin model and no --roi"
+  ENVIRONMENT "FITGRASP_SOURCE_ROOT=${PROJECT_SOURCE_DIR}")
