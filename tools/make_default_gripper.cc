@@ -3,7 +3,7 @@
 // electric parallel gripper. The YAML beside the meshes is written by hand; this tool only makes
 // the finger bodies and their contact faces, in the gripper frame G at the reference width.
 //
-//   make_default_gripper [--design groove|pin|flat|plate|thin|narrow|bore] OUT_DIR
+//   make_default_gripper [--design groove|pin|flat|plate|bar|thin|narrow|bore] OUT_DIR
 //
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
 // `radius` about the x axis through the grasp centre, cut `depth` deep into the inner
@@ -51,6 +51,10 @@ constexpr int kArcSegments = 24;
 // Plate design (grippers/plate): the same pads 5 mm tall, ending 2.5 mm below the grasp centre,
 // for plates and bars 6-10 mm thick lying flat: a 14 mm pad lifted clear of the floor beside a
 // 6 mm flat bar kept 7-12 % of its face in contact, under the planner's 15 % floor.
+// Bar design (grippers/bar): the plate pads and fingers cut to 10 mm wide (x), for bars lying
+// flat. Tilted 20° in its own plane a 10 mm pad drops its lower corner 1.7 mm, a 20 mm one
+// 3.4 mm, so on a 6 mm bar only the narrower pads' tilted grasps stay on the side above the
+// floor; and along a 60 mm bar they have 50 mm of room instead of 40.
 // Thin design (grippers/thin_pad): flat_pad's pads and fingers cut to 10 mm wide (x), so they
 // find room along the 20-25 mm walls of profiles standing on end.
 // Narrow design (grippers/narrow_pad): the thin design's pads and fingers cut to 4 mm wide (x),
@@ -63,6 +67,7 @@ struct PadDesign {
 };
 constexpr PadDesign kFlatPad = {0.006, 0.014, 0.010};
 constexpr PadDesign kPlatePad = {0.0025, 0.005, 0.010};
+constexpr PadDesign kBarPad = {0.0025, 0.005, 0.005};
 constexpr PadDesign kThinPad = {0.006, 0.014, 0.005};
 constexpr PadDesign kNarrowPad = {0.006, 0.014, 0.002};
 constexpr double kPadRelief = 0.002;
@@ -226,16 +231,17 @@ int main(int argc, char** argv) {
   std::string design = "groove";
   std::string out;
   app.add_option("--design", design,
-                 "groove (grippers/default), pin, flat (flat_pad), plate, thin (thin_pad), narrow "
-                 "(narrow_pad) or bore")
-      ->check(CLI::IsMember({"groove", "pin", "flat", "plate", "thin", "narrow", "bore"}))
+                 "groove (grippers/default), pin, flat (flat_pad), plate, bar, thin (thin_pad), "
+                 "narrow (narrow_pad) or bore")
+      ->check(CLI::IsMember({"groove", "pin", "flat", "plate", "bar", "thin", "narrow", "bore"}))
       ->capture_default_str();
   app.add_option("OUT_DIR", out, "Folder the four finger STL files are written to")->required();
   CLI11_PARSE(app, argc, argv);
   const bool plate = design == "plate";
+  const bool bar = design == "bar";
   const bool thin = design == "thin";
   const bool narrow = design == "narrow";
-  const bool flat = design == "flat" || plate || thin || narrow;
+  const bool flat = design == "flat" || plate || bar || thin || narrow;
   const std::filesystem::path dir(out);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
@@ -250,7 +256,11 @@ int main(int argc, char** argv) {
     return WriteBlade(dir, "negative", negative) | WriteBlade(dir, "positive", positive);
   }
   const GrooveDesign& design_groove = design == "pin" ? kPinGroove : kDefaultGroove;
-  const PadDesign& pad = plate ? kPlatePad : thin ? kThinPad : narrow ? kNarrowPad : kFlatPad;
+  const PadDesign& pad = plate    ? kPlatePad
+                         : bar    ? kBarPad
+                         : thin   ? kThinPad
+                         : narrow ? kNarrowPad
+                                  : kFlatPad;
   const FingerGeometry positive = flat ? PositiveFlatFinger(pad) : PositiveFinger(design_groove);
   const double half_width = flat ? pad.half_width : design_groove.pad_half_width;
   return Write(dir, "negative", Mirror(positive), half_width) |

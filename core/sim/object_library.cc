@@ -427,17 +427,21 @@ std::vector<Entry> BuildCatalogue() {
   // pin grooves keep three floor-noise sigmas above the floor, 29 and 30 on scene seeds 12 and 13,
   // docs/planner.md). The M12 hex bolt too, since the pin grooves are seated on contact: over
   // scene seeds 11-13 and plan seeds 1-3 they gave it 65 grasps with 56 passing, the 20 mm
-  // grooves 39 with 28 (on seed 11 alone 26 with 24 against 13 with 13). Plates,
-  // bars and short hexagons lying flat are held by the plate gripper's 5 mm pads, low enough to
-  // keep contact above the floor.
+  // grooves 39 with 28 (on seed 11 alone 26 with 24 against 13 with 13). Short
+  // hexagons lying flat are held by the plate gripper's 5 mm pads, low enough to keep contact
+  // above the floor, and bars lying flat by the bar gripper's (the same pads, 10 mm wide).
   const std::set<std::string> grooved_categories = {"shaft", "stepped_shaft", "pin", "bolt"};
   const std::set<std::string> pin_ids = {"dowel_pin_d12_l45", "clevis_pin_d14_l55",
                                          "carriage_bolt_m12_l60", "hex_bolt_m12_l50"};
   // The 20 mm square tube too, though it lies on a side 20 mm tall: over scene seeds 11-13 and
   // plan seeds 1-3 the plate pads gave it 90 grasps with 85 passing, the flat pads 85 with 72.
-  const std::set<std::string> plate_ids = {"flat_bar_60x20x6", "link_plate_70x22x8",
-                                           "flange_nut_m12", "hex_standoff_af17_l30",
+  const std::set<std::string> plate_ids = {"flange_nut_m12", "hex_standoff_af17_l30",
                                            "square_tube_20_l80"};
+  // The bars lying flat take the same pads cut to 10 mm wide, which tilt in their own plane
+  // without touching the floor and have more room along the bar. Scene
+  // seeds 11 and 13, plan seeds 1-3: the flat bar 60 grasps with 59 passing against 47 with 36
+  // for the plate pads, the link plate 54 with 49 against 49 with 44 (grippers/bar/gripper.yaml).
+  const std::set<std::string> bar_ids = {"flat_bar_60x20x6", "link_plate_70x22x8"};
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
   // The O-ring is held from inside too, its inner equator 3 mm above the floor: flat pads, the
   // grooves and the plate pads gave it no grasp, the blades 10 of 10 passing (plan seeds 1-3).
@@ -462,6 +466,8 @@ std::vector<Entry> BuildCatalogue() {
       entry.info.gripper = "pin";
     } else if (plate_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "plate";
+    } else if (bar_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "bar";
     } else if (grooved_categories.count(entry.info.category) > 0 ||
                grooved_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "default";

@@ -165,9 +165,9 @@ TEST_F(GraspClientServerTest, ListsTheServersGrippers) {
   const auto grippers = client_->ListGrippers();
 
   ASSERT_THAT(grippers, IsOk());
-  ASSERT_EQ(grippers->size(), 7u);  // The seven shipped grippers, by name: bore, default, ...
-  EXPECT_EQ((*grippers)[1].name, "default");
-  EXPECT_NEAR((*grippers)[1].min_width, 0.010, 1e-12);
+  ASSERT_EQ(grippers->size(), 8u);  // The eight shipped grippers, by name: bar, bore, default, ...
+  EXPECT_EQ((*grippers)[2].name, "default");
+  EXPECT_NEAR((*grippers)[2].min_width, 0.010, 1e-12);
 }
 
 // `fitgrasp plan --json --quiet ARGS` on `cloud`, in-process and through `server`.

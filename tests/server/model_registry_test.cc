@@ -21,23 +21,26 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
 
   const std::vector<GripperInfo> grippers = registry.List();
-  ASSERT_EQ(grippers.size(), 7u);  // bore, default, flat_pad, narrow_pad, pin, plate, thin_pad.
-  EXPECT_EQ(grippers[0].name, "bore");
+  // bar, bore, default, flat_pad, narrow_pad, pin, plate, thin_pad.
+  ASSERT_EQ(grippers.size(), 8u);
+  EXPECT_EQ(grippers[0].name, "bar");  // plate's low pads, 10 mm wide.
   EXPECT_FALSE(grippers[0].is_default);
-  EXPECT_EQ(grippers[1].name, "default");
-  EXPECT_TRUE(grippers[1].is_default);
-  EXPECT_EQ(grippers[2].name, "flat_pad");
-  EXPECT_FALSE(grippers[2].is_default);
-  EXPECT_EQ(grippers[3].name, "narrow_pad");  // thin_pad's stroke, 4 mm pads.
-  EXPECT_DOUBLE_EQ(grippers[3].min_width, 0.002);
-  EXPECT_EQ(grippers[4].name, "pin");
-  EXPECT_DOUBLE_EQ(grippers[4].min_width, 0.008);
-  EXPECT_EQ(grippers[5].name, "plate");
-  EXPECT_EQ(grippers[6].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
-  EXPECT_DOUBLE_EQ(grippers[6].min_width, 0.002);
-  EXPECT_THAT(grippers[1].source, HasSubstr("file:"));
-  EXPECT_EQ(grippers[1].sha256.size(), 64u);
-  EXPECT_DOUBLE_EQ(grippers[1].max_width, 0.030);
+  EXPECT_EQ(grippers[1].name, "bore");
+  EXPECT_FALSE(grippers[1].is_default);
+  EXPECT_EQ(grippers[2].name, "default");
+  EXPECT_TRUE(grippers[2].is_default);
+  EXPECT_EQ(grippers[3].name, "flat_pad");
+  EXPECT_FALSE(grippers[3].is_default);
+  EXPECT_EQ(grippers[4].name, "narrow_pad");  // thin_pad's stroke, 4 mm pads.
+  EXPECT_DOUBLE_EQ(grippers[4].min_width, 0.002);
+  EXPECT_EQ(grippers[5].name, "pin");
+  EXPECT_DOUBLE_EQ(grippers[5].min_width, 0.008);
+  EXPECT_EQ(grippers[6].name, "plate");
+  EXPECT_EQ(grippers[7].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
+  EXPECT_DOUBLE_EQ(grippers[7].min_width, 0.002);
+  EXPECT_THAT(grippers[2].source, HasSubstr("file:"));
+  EXPECT_EQ(grippers[2].sha256.size(), 64u);
+  EXPECT_DOUBLE_EQ(grippers[2].max_width, 0.030);
   EXPECT_THAT(registry.Find(""), IsOk());
 }
 
@@ -53,7 +56,7 @@ TEST(ModelRegistryTest, UploadedGripperHasTheChecksumOfTheSameFiles) {
 
   ASSERT_THAT(same, IsOk());
   ASSERT_THAT(other, IsOk());
-  EXPECT_EQ(same->sha256, from_files.List()[1].sha256);  // "default", after "bore".
+  EXPECT_EQ(same->sha256, from_files.List()[2].sha256);  // "default", after "bar" and "bore".
   EXPECT_NE(other->sha256, same->sha256);
   EXPECT_EQ(same->source, "rpc");
   EXPECT_EQ(uploaded.num_grippers(), 2);
@@ -130,12 +133,12 @@ TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
 
   EXPECT_THAT(registry.Find("vacuum"), StatusIs(absl::StatusCode::kNotFound,
                                                 HasSubstr("unknown gripper 'vacuum' (loaded: "
-                                                          "bore, default, flat_pad, narrow_pad, "
-                                                          "pin, plate, thin_pad)")));
-  // No configured default: the only gripper is the default, of seven none is.
+                                                          "bar, bore, default, flat_pad, "
+                                                          "narrow_pad, pin, plate, thin_pad)")));
+  // No configured default: the only gripper is the default, of eight none is.
   EXPECT_THAT(one.Find(""), IsOk());
   EXPECT_THAT(registry.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition,
-                                          HasSubstr("no default gripper (7 loaded)")));
+                                          HasSubstr("no default gripper (8 loaded)")));
   EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 

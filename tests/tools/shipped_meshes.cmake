@@ -2,8 +2,8 @@
 # byte with the files in the source tree (see CMakeLists.txt beside this file).
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(failures "")
-foreach(pair "default:groove" "pin:pin" "flat_pad:flat" "plate:plate" "thin_pad:thin"
-        "narrow_pad:narrow" "bore:bore")
+foreach(pair "default:groove" "pin:pin" "flat_pad:flat" "plate:plate" "bar:bar"
+        "thin_pad:thin" "narrow_pad:narrow" "bore:bore")
   string(REPLACE ":" ";" parts "${pair}")
   list(GET parts 0 gripper)
   list(GET parts 1 design)
@@ -42,4 +42,4 @@ if(failures)
   string(REPLACE ";" "\n  " text "${failures}")
   message(FATAL_ERROR "shipped meshes:\n  ${text}")
 endif()
-message(STATUS "7 grippers' finger meshes and the demo part match their generators")
+message(STATUS "8 grippers' finger meshes and the demo part match their generators")

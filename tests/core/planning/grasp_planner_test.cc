@@ -275,6 +275,41 @@ TEST(GraspPlannerTest, LowPadsHoldAFlatBarThatTallPadsCannot) {
               found["flat_pad"]);
 }
 
+// grippers/bar's pads are grippers/plate's cut from 20 to 10 mm wide (x). On the 6 mm flat bar a
+// pad tilted 20° in its own plane drops its lower corner 1.7 mm instead of 3.4 mm, so the bar
+// pads' tilted family members lift clear of the table and still touch the bar's side, and they
+// have 50 mm of room along its 60 mm instead of 40. (Plan seeds 1-8, 80 ISF runs, up to 12
+// grasps: the bar pads 12 on each seed, 5-8 of them tilted, after 4-12 runs; the plate pads 9 or
+// 10, none tilted, after 5-38 runs. Seed 4: 12 with 7 tilted, against 10.)
+TEST(GraspPlannerTest, NarrowerLowPadsTiltOnAFlatBarWhereWiderOnesCannot) {
+  std::map<std::string, int> found, tilted;
+  for (const auto& [name, half_x] : {std::pair{"bar", 0.005}, std::pair{"plate", 0.010}}) {
+    const auto result = PlanWithShipped(name, testing::FlatBarOnTable(), 4, 12, 80);
+
+    ASSERT_TRUE(result.ok()) << name << ": " << result.status();
+    found[name] = static_cast<int>(result->grasps.size());
+    for (const GraspCandidate& g : result->grasps) {
+      EXPECT_TRUE(g.collision_free) << name;
+      EXPECT_NEAR(g.width, 0.020, 0.0015) << name;  // Across the bar's 20 mm.
+      if (g.family_tilt != 0.0) ++tilted[name];
+      // Every corner of both pads' tips (2.5 mm past the grasp point along the approach) stays
+      // 1 mm off the table (z = 0.5 m in this camera frame).
+      for (const double x : {-half_x, half_x}) {
+        for (const double y : {-0.5 * g.width, 0.5 * g.width}) {
+          EXPECT_LT((g.X_CG * Eigen::Vector3d(x, y, 0.0025)).z(), 0.5 - 0.001)
+              << name << " tilt " << g.family_tilt;
+        }
+      }
+    }
+  }
+  EXPECT_GE(found["bar"], 11);
+  EXPECT_GT(found["bar"], found["plate"]);
+  EXPECT_GE(tilted["bar"], 3);
+  EXPECT_EQ(tilted["plate"], 0);
+  std::printf("flat bar: %d grasps (%d tilted) with bar pads, %d (%d) with plate's\n", found["bar"],
+              tilted["bar"], found["plate"], tilted["plate"]);
+}
+
 // An S-hook lying on the table: two half rings of radii 8 and 16 mm (an 8 mm stroke), 14 mm
 // tall, about (0, ±12 mm), the upper one on the −x side, the lower on the +x side; they meet on
 // the camera's axis. Its top face and the table are seen with 0.8 mm of noise, its sides not at

@@ -103,7 +103,7 @@ TEST(ObjectLibraryTest, EveryPartNamesAShippedGripperWhoseStrokeHoldsItsFeature)
     EXPECT_GE(info.grasp.width, gripper->min_width()) << info.id;
     EXPECT_LE(info.grasp.width, gripper->max_width()) << info.id;
   }
-  EXPECT_EQ(used, (std::set<std::string>{"bore", "default", "flat_pad", "narrow_pad", "pin",
+  EXPECT_EQ(used, (std::set<std::string>{"bar", "bore", "default", "flat_pad", "narrow_pad", "pin",
                                          "plate", "thin_pad"}));
 }
 
