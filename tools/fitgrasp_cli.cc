@@ -218,6 +218,7 @@ nlohmann::json GraspJson(const GraspCandidate& g, const std::string& gripper) {
           {"point_to_plane_rms", g.point_to_plane_rms},
           {"normal_error", g.normal_error},
           {"coverage", g.coverage},
+          {"virtual_support", g.virtual_support},
           {"collision_free", g.collision_free},
           {"reachable", g.reachable},
           {"clear_approach", g.clear_approach},

@@ -21,6 +21,9 @@ struct GraspCandidate {
   double normal_error = 0.0;        ///< Mean (1 + n̂·n_q), 0 = perfectly opposed.
   double coverage = 0.0;            ///< Contact samples in contact, 0..1.
   std::array<int, 2> correspondences = {0, 0};
+  /// Fraction of the final fit's level-0 pairs whose scene point is virtual (a wall side
+  /// completion stood under an edge the cameras saw), 0..1: how much of the fit is hypothesis.
+  double virtual_support = 0.0;
   bool collision_free = true;  ///< Whole gripper, approach and closing checked free.
   bool reachable = true;       ///< Inside the approach cone and workspace.
   /// The approach also clear with the gripper shifted by CollisionCheckOptions::approach_margin

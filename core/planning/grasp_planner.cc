@@ -77,6 +77,18 @@ absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const Pl
   return scored.ok() ? scored : fit;
 }
 
+// Fraction of the level-0 pairs of `fit` whose scene point is virtual (side completion's
+// walls), 0..1; 0 without virtual points.
+double VirtualSupport(const GripperModel& gripper, const PlanningScene& scene, const IsfResult& fit,
+                      const IsfOptions& isf) {
+  if (scene.virtual_points() == 0) return 0.0;
+  const Correspondences pairs = Level0Pairs(gripper, scene.pyramid(), fit.X_CG, fit.width, isf);
+  if (pairs.size() == 0) return 0.0;
+  int virtual_pairs = 0;
+  for (const int i : pairs.scene_index) virtual_pairs += scene.IsVirtualSurfacePoint(i) ? 1 : 0;
+  return static_cast<double>(virtual_pairs) / pairs.size();
+}
+
 // Checks one fitted grasp: width, coverage, residual, region, reach, collision.
 SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& collision,
                      const PlanningScene& scene, const PlannerOptions& o, const Seed& seed,
@@ -185,6 +197,7 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
                            .CheckApproach(collision, fit->X_CG, fit->width, collision_options)
                            .collision_free;
   }
+  g.virtual_support = VirtualSupport(gripper, scene, *fit, o.isf);
   e.accepted = true;
   e.regret = Regret(fit_term, false, false);
   return e;

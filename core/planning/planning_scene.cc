@@ -220,6 +220,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   }
   // Hidden vertical sides below sharp edges become part of the surface and the obstacles.
   int virtual_points = 0;
+  const int measured_points = cloud.size();
   if (plane && options.side_completion.enabled) {
     region.sensor_origin = cloud.sensor_origin;
     const PointCloud walls = CompleteOccludedSides(region, *plane, options.side_completion,
@@ -245,8 +246,8 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   const double band =
       plane ? FloorBand(floor_noise, behind, cloud.size(), bin.has_value(), options) : 0.0;
   PointCloud surface;
+  std::vector<int> keep;
   if (contents_only || band > 0.0) {
-    std::vector<int> keep;
     keep.reserve(static_cast<size_t>(cloud.size()));
     for (int i = 0; i < cloud.size(); ++i) {
       const Eigen::Vector3d p = cloud.points.col(i);
@@ -266,6 +267,14 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   times.region_ms = lap();
   // The ISF pyramid and the collision grid are independent: built side by side on the pool.
   const PointCloud& fitted = surface.size() > 0 ? surface : cloud;
+  // Which fitted points are virtual: the walls are at the cloud's end, and `keep` is ascending.
+  std::vector<uint8_t> fitted_virtual(static_cast<size_t>(fitted.size()), 0);
+  if (virtual_points > 0) {
+    for (int j = 0; j < fitted.size(); ++j) {
+      const int source = surface.size() > 0 ? keep[static_cast<size_t>(j)] : j;
+      fitted_virtual[static_cast<size_t>(j)] = source >= measured_points ? 1 : 0;
+    }
+  }
   absl::StatusOr<ScenePyramid> pyramid = absl::InternalError("scene pyramid not built");
   std::optional<SceneCollisionChecker> checker;
   auto build = [&](int task) {
@@ -308,6 +317,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   scene.support_plane_ = std::move(plane);
   scene.input_points_ = cloud_C.size();
   scene.virtual_points_ = virtual_points;
+  scene.surface_virtual_ = std::move(fitted_virtual);
   scene.floor_noise_ = floor_noise;
   scene.estimated_normals_ = estimated;
   times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "absl/status/statusor.h"
 
@@ -131,6 +133,12 @@ class PlanningScene {
   double floor_noise() const { return floor_noise_; }
   /// Virtual points added below sharp edges (part of cloud(), at its end).
   int virtual_points() const { return virtual_points_; }
+  /// Whether point `i` of the ISF surface (pyramid level 0, as in Correspondences::scene_index)
+  /// is a virtual point, not a measured one.
+  bool IsVirtualSurfacePoint(int i) const {
+    return i >= 0 && i < static_cast<int>(surface_virtual_.size()) &&
+           surface_virtual_[static_cast<size_t>(i)] != 0;
+  }
   double prepare_ms() const { return times_.total_ms; }
   const ScenePreparationTimes& times() const { return times_; }
   bool estimated_normals() const { return estimated_normals_; }
@@ -152,6 +160,7 @@ class PlanningScene {
   std::optional<BinCollisionChecker> bin_solids_;
   int input_points_ = 0;
   int virtual_points_ = 0;
+  std::vector<uint8_t> surface_virtual_;  ///< Per level-0 surface point: 1 = virtual.
   double floor_noise_ = 0.0;
   std::optional<BinModel> bin_;
   Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();  ///< bin_->X_CB⁻¹.

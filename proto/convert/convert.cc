@@ -358,6 +358,7 @@ void ToProto(const GraspCandidate& g, int index, const std::string& gripper,
   fit->set_point_rms(g.point_rms);
   fit->set_normal_error(g.normal_error);
   fit->set_coverage(g.coverage);
+  fit->set_virtual_support(g.virtual_support);
   fit->set_correspondences_left(g.correspondences[0]);
   fit->set_correspondences_right(g.correspondences[1]);
   out->set_collision_free(g.collision_free);
@@ -385,6 +386,7 @@ GraspCandidate FromProto(const v1::GraspCandidate& in) {
   g.point_rms = in.fit().point_rms();
   g.normal_error = in.fit().normal_error();
   g.coverage = in.fit().coverage();
+  g.virtual_support = in.fit().virtual_support();
   g.correspondences = {in.fit().correspondences_left(), in.fit().correspondences_right()};
   g.collision_free = in.collision_free();
   g.reachable = in.reachable();

@@ -196,6 +196,7 @@ TEST(ProtoConvertTest, GraspRoundTripIsExact) {
   g.found_after_s = 0.123;
   g.family_tilt = 0.35;
   g.family_slide = 0.012;
+  g.virtual_support = 0.75;
   v1::GraspCandidate message;
 
   ToProto(g, 5, "pin", &message);
@@ -212,6 +213,7 @@ TEST(ProtoConvertTest, GraspRoundTripIsExact) {
   EXPECT_EQ(back.found_after_s, 0.123);
   EXPECT_EQ(back.family_tilt, 0.35);
   EXPECT_EQ(back.family_slide, 0.012);
+  EXPECT_EQ(back.virtual_support, 0.75);
 }
 
 TEST(ProtoConvertTest, SummaryRanksTheStreamedGrasps) {

@@ -48,6 +48,7 @@ TEST(GraspPlannerTest, FindsCollisionFreeGraspsOnAShaftLyingOnATable) {
     EXPECT_NEAR(g.width, 0.020, 0.001);
     EXPECT_NEAR(g.X_CG.translation().z(), 0.49, 0.002);     // On the shaft's axis.
     EXPECT_GT(std::abs(g.X_CG.linear().col(0).x()), 0.99);  // Grooves along the shaft.
+    EXPECT_EQ(g.virtual_support, 0.0);  // No side completion: every pair is a measured point.
   }
 }
 
@@ -291,6 +292,9 @@ TEST(GraspPlannerTest, NarrowerLowPadsTiltOnAFlatBarWhereWiderOnesCannot) {
     for (const GraspCandidate& g : result->grasps) {
       EXPECT_TRUE(g.collision_free) << name;
       EXPECT_NEAR(g.width, 0.020, 0.0015) << name;  // Across the bar's 20 mm.
+      // The bar's sides are not in the cloud: the pads rest on side completion's walls.
+      EXPECT_GT(g.virtual_support, 0.9) << name;
+      EXPECT_LE(g.virtual_support, 1.0) << name;
       if (g.family_tilt != 0.0) ++tilted[name];
       // Every corner of both pads' tips (2.5 mm past the grasp point along the approach) stays
       // 1 mm off the table (z = 0.5 m in this camera frame).

@@ -87,6 +87,46 @@ TEST(PlanningSceneTest, WithoutABinOnlyASupportingPlaneIsLeftOutOfTheSurface) {
   EXPECT_EQ(plate->pyramid().level(0).points.cols(), plate->cloud().size());
 }
 
+// Side completion's walls join the ISF surface, and the scene says which surface points they
+// are: on the flat bar (top face seen, sides not) every flagged point lies on the bar's hidden
+// sides with a level normal; measured points are not flagged.
+TEST(PlanningSceneTest, TheSurfaceKnowsWhichOfItsPointsAreVirtual) {
+  const PointCloud cloud = testing::FlatBarOnTable();  // Bar |x| <= 30 mm, |y| <= 10 mm.
+  ScenePreparationOptions completed;
+  completed.side_completion.enabled = true;
+
+  const auto with = PlanningScene::Build(cloud, std::nullopt, std::nullopt, completed);
+  const auto without = PlanningScene::Build(cloud, std::nullopt, std::nullopt);
+
+  ASSERT_TRUE(with.ok()) << with.status();
+  ASSERT_TRUE(without.ok()) << without.status();
+  ASSERT_GT(with->virtual_points(), 100);
+  const SceneLevel& surface = with->pyramid().level(0);
+  int flagged = 0;
+  for (int i = 0; i < surface.points.cols(); ++i) {
+    if (!with->IsVirtualSurfacePoint(i)) continue;
+    ++flagged;
+    EXPECT_LT(std::abs(surface.normals(2, i)), 0.01) << i;  // Level on the fitted table,
+    // Between the top face (z = 0.494 with 0.8 mm noise) and the table, on a side.
+    EXPECT_GT(surface.points(2, i), 0.494 - 0.003) << i;
+    EXPECT_LT(surface.points(2, i), 0.5) << i;
+    const Eigen::Vector3d p = surface.points.col(i);
+    EXPECT_LT(std::min(std::abs(std::abs(p.x()) - 0.030), std::abs(std::abs(p.y()) - 0.010)), 0.002)
+        << i;
+  }
+  // All the walls are surface (none lies in the table's band, which is cut off below).
+  EXPECT_GT(flagged, with->virtual_points() / 2);
+  EXPECT_LE(flagged, with->virtual_points());
+  // The measured top face is not flagged: its points are the first of the surface.
+  EXPECT_FALSE(with->IsVirtualSurfacePoint(0));
+  EXPECT_FALSE(with->IsVirtualSurfacePoint(-1));
+  EXPECT_FALSE(with->IsVirtualSurfacePoint(static_cast<int>(surface.points.cols())));
+  EXPECT_EQ(without->virtual_points(), 0);
+  for (int i = 0; i < without->pyramid().level(0).points.cols(); ++i) {
+    ASSERT_FALSE(without->IsVirtualSurfacePoint(i)) << i;
+  }
+}
+
 TEST(PlanningSceneTest, NormalsEstimatedOnThePoolsThreadsAreTheSameAsOnOne) {
   PointCloud cloud = testing::ShaftOnTable();
   cloud.normals.resize(3, 0);  // A cloud without normals, as from most sensors.
