@@ -160,6 +160,8 @@ const std::vector<Entry>& Entries() {
                     "points this close to the floor are not fitted (widened to 3 sigma), m"),
       FITGRASP_FLAG("side_completion", scene.side_completion.enabled,
                     "virtual walls below sharp part edges (0/1)"),
+      FITGRASP_REAL("side_completion_max_depth", scene.side_completion.max_depth, 0.0, 0.2,
+                    "deepest a virtual wall reaches below its edge, m (0 = to the lower level)"),
   };
   return *entries;
 }

@@ -269,8 +269,10 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     position += options.edge_offset * normal;
     const Eigen::Vector3d out_dir = normal.x() * u + normal.y() * v;
     const Eigen::Vector3d base = position.x() * u + position.y() * v - offset * up;
-    // Down to just above the lower level (a point on it belongs to that level).
-    for (double z = e.high - options.spacing; z > e.low + 1e-6; z -= options.spacing) {
+    // Down to just above the lower level (a point on it belongs to that level), or max_depth.
+    const double bottom =
+        options.max_depth > 0.0 ? std::max(e.low, e.high - options.max_depth) : e.low;
+    for (double z = e.high - options.spacing; z > bottom + 1e-6; z -= options.spacing) {
       points.push_back(base + z * up);
       normals.push_back(out_dir);
       labels.push_back(kVirtualPointLabel);

@@ -18,6 +18,10 @@ struct SideCompletionOptions {
   double cell = 0.002;
   double min_step = 0.003;  ///< A height drop at least this tall gets a wall, metres.
   double spacing = 0.0015;  ///< Spacing of the virtual points down a wall, metres.
+  /// A wall reaches at most this far below its edge, metres (0: down to the lower level). The
+  /// wall is a guess that the side goes straight down; it grows less certain the farther it is
+  /// from the edge the cameras saw (a V-pulley lying flat hides its groove under the rim).
+  double max_depth = 0.0;
   /// An edge is sharp (its hidden side likely a vertical wall) when the normal of its top
   /// point is within this angle of "up"; silhouettes of round parts (normals already near
   /// horizontal) get no wall, since their hidden surface curves back in.

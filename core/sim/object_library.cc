@@ -440,7 +440,7 @@ std::vector<Entry> BuildCatalogue() {
   // The bars lying flat take the same pads cut to 10 mm wide, which tilt in their own plane
   // without touching the floor and have more room along the bar. Scene
   // seeds 11 and 13, plan seeds 1-3: the flat bar 60 grasps with 59 passing against 47 with 36
-  // for the plate pads, the link plate 54 with 49 against 49 with 44 (grippers/bar/gripper.yaml).
+  // for the plate pads, the link plate 57 with 54 against 49 with 44 (grippers/bar/gripper.yaml).
   const std::set<std::string> bar_ids = {"flat_bar_60x20x6", "link_plate_70x22x8"};
   const std::set<std::string> grooved_ids = {"hex_bar_af19_l90", "round_tube_d22_l90"};
   // The O-ring is held from inside too, its inner equator 3 mm above the floor: flat pads, the

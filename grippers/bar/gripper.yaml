@@ -51,3 +51,6 @@ planner:                    # grippers/plate's planner section; `fitgrasp plan -
   free_translation_slide_step: 0.0052  # slides just over dedup's 5 mm, as grippers/plate
   free_rotation_spin_step: 0.3491  # 20° members about the approach, as grippers/plate
   max_squeeze_angle: 0.38   # refuse pads that would squeeze a part out of the jaw, as grippers/plate
+  side_completion_max_depth: 0.006  # walls as deep as a flat bar: deeper ones let the low pads
+                            # hold a tall part's hidden side at mid-height (V-pulley lying flat,
+                            # its groove under the rim: 10 grasps, 0 passing -> 10, 9; scene seed 11)

@@ -85,6 +85,23 @@ TEST(SideCompletionTest, BoxOnTheFloorGetsVerticalWallsDownToTheFloor) {
   }
 }
 
+TEST(SideCompletionTest, WallsReachNoDeeperThanMaxDepthBelowTheirEdge) {
+  // The same block 18 mm tall (top at z = 0.482): walls 6 mm deep stop 12 mm above the floor.
+  SideCompletionOptions shallow = kOn;
+  shallow.max_depth = 0.006;
+  const PointCloud seen = SeenFromAbove({0.010, 0.015, 0.009}, 0.0);
+
+  const PointCloud full = CompleteOccludedSides(seen, Floor(), kOn);
+  const PointCloud cut = CompleteOccludedSides(seen, Floor(), shallow);
+
+  ASSERT_GT(cut.size(), 100);
+  EXPECT_GT(full.points.row(2).maxCoeff(), 0.498);  // Without a limit, down to the floor.
+  EXPECT_GT(cut.points.row(2).minCoeff(), 0.482 - 1e-9);
+  EXPECT_LT(cut.points.row(2).maxCoeff(), 0.482 + 0.006 + 1e-9);
+  // The same edges, a point every 1.5 mm below each: 3 of the 11 down an 18 mm side.
+  EXPECT_NEAR(static_cast<double>(cut.size()) / full.size(), 3.0 / 11.0, 0.01);
+}
+
 TEST(SideCompletionTest, SlantedFacesGetWallsOnTheirPlanesWithTheirNormals) {
   // The block turned 30° about the vertical: its edges run across the height-map grid, which
   // must not turn them into staircases with grid-aligned normals.
