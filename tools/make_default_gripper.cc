@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -237,11 +238,13 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("OUT_DIR", out, "Folder the four finger STL files are written to")->required();
   CLI11_PARSE(app, argc, argv);
-  const bool plate = design == "plate";
-  const bool bar = design == "bar";
-  const bool thin = design == "thin";
-  const bool narrow = design == "narrow";
-  const bool flat = design == "flat" || plate || bar || thin || narrow;
+  const std::map<std::string, PadDesign> pads = {{"flat", kFlatPad},
+                                                 {"plate", kPlatePad},
+                                                 {"bar", kBarPad},
+                                                 {"thin", kThinPad},
+                                                 {"narrow", kNarrowPad}};
+  const auto pad = pads.find(design);
+  const bool flat = pad != pads.end();
   const std::filesystem::path dir(out);
   std::error_code error;
   std::filesystem::create_directories(dir, error);
@@ -256,13 +259,9 @@ int main(int argc, char** argv) {
     return WriteBlade(dir, "negative", negative) | WriteBlade(dir, "positive", positive);
   }
   const GrooveDesign& design_groove = design == "pin" ? kPinGroove : kDefaultGroove;
-  const PadDesign& pad = plate    ? kPlatePad
-                         : bar    ? kBarPad
-                         : thin   ? kThinPad
-                         : narrow ? kNarrowPad
-                                  : kFlatPad;
-  const FingerGeometry positive = flat ? PositiveFlatFinger(pad) : PositiveFinger(design_groove);
-  const double half_width = flat ? pad.half_width : design_groove.pad_half_width;
+  const FingerGeometry positive =
+      flat ? PositiveFlatFinger(pad->second) : PositiveFinger(design_groove);
+  const double half_width = flat ? pad->second.half_width : design_groove.pad_half_width;
   return Write(dir, "negative", Mirror(positive), half_width) |
          Write(dir, "positive", positive, half_width);
 }

@@ -77,12 +77,8 @@ absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const Pl
   return scored.ok() ? scored : fit;
 }
 
-// Fraction of the level-0 pairs of `fit` whose scene point is virtual (side completion's
-// walls), 0..1; 0 without virtual points.
-double VirtualSupport(const GripperModel& gripper, const PlanningScene& scene, const IsfResult& fit,
-                      const IsfOptions& isf) {
-  if (scene.virtual_points() == 0) return 0.0;
-  const Correspondences pairs = Level0Pairs(gripper, scene.pyramid(), fit.X_CG, fit.width, isf);
+// Fraction of `pairs` (level 0) whose scene point is virtual (side completion's walls), 0..1.
+double VirtualSupport(const PlanningScene& scene, const Correspondences& pairs) {
   if (pairs.size() == 0) return 0.0;
   int virtual_pairs = 0;
   for (const int i : pairs.scene_index) virtual_pairs += scene.IsVirtualSurfacePoint(i) ? 1 : 0;
@@ -147,10 +143,14 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
     e.regret = Regret(1.0, false, false);
     return e;
   }
+  // The fit's level-0 pairs, matched once for the squeeze test and the virtual support.
+  std::optional<Correspondences> level0;
+  auto pairs = [&]() -> const Correspondences& {
+    if (!level0) level0 = Level0Pairs(gripper, scene.pyramid(), fit->X_CG, fit->width, o.isf);
+    return *level0;
+  };
   if (o.max_squeeze_angle > 0.0) {
-    const std::optional<double> squeeze =
-        SqueezeAngle(Level0Pairs(gripper, scene.pyramid(), fit->X_CG, fit->width, o.isf),
-                     gripper.release_sign());
+    const std::optional<double> squeeze = SqueezeAngle(pairs(), gripper.release_sign());
     if (squeeze && *squeeze > o.max_squeeze_angle) {
       e.reason = "squeeze_angle";
       e.regret = Regret(1.0, false, false);
@@ -197,7 +197,7 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
                            .CheckApproach(collision, fit->X_CG, fit->width, collision_options)
                            .collision_free;
   }
-  g.virtual_support = VirtualSupport(gripper, scene, *fit, o.isf);
+  if (scene.virtual_points() > 0) g.virtual_support = VirtualSupport(scene, pairs());
   e.accepted = true;
   e.regret = Regret(fit_term, false, false);
   return e;

@@ -267,14 +267,13 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   times.region_ms = lap();
   // The ISF pyramid and the collision grid are independent: built side by side on the pool.
   const PointCloud& fitted = surface.size() > 0 ? surface : cloud;
-  // Which fitted points are virtual: the walls are at the cloud's end, and `keep` is ascending.
-  std::vector<uint8_t> fitted_virtual(static_cast<size_t>(fitted.size()), 0);
-  if (virtual_points > 0) {
-    for (int j = 0; j < fitted.size(); ++j) {
-      const int source = surface.size() > 0 ? keep[static_cast<size_t>(j)] : j;
-      fitted_virtual[static_cast<size_t>(j)] = source >= measured_points ? 1 : 0;
-    }
-  }
+  // The walls are at the cloud's end and `keep` is ascending: the fitted surface's virtual points
+  // are its last ones.
+  const int first_virtual =
+      surface.size() > 0
+          ? static_cast<int>(std::lower_bound(keep.begin(), keep.end(), measured_points) -
+                             keep.begin())
+          : measured_points;
   absl::StatusOr<ScenePyramid> pyramid = absl::InternalError("scene pyramid not built");
   std::optional<SceneCollisionChecker> checker;
   auto build = [&](int task) {
@@ -317,7 +316,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   scene.support_plane_ = std::move(plane);
   scene.input_points_ = cloud_C.size();
   scene.virtual_points_ = virtual_points;
-  scene.surface_virtual_ = std::move(fitted_virtual);
+  scene.first_virtual_surface_point_ = first_virtual;
   scene.floor_noise_ = floor_noise;
   scene.estimated_normals_ = estimated;
   times.total_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();

@@ -1,8 +1,7 @@
 #pragma once
 
-#include <cstdint>
+#include <limits>
 #include <optional>
-#include <vector>
 
 #include "absl/status/statusor.h"
 
@@ -136,8 +135,7 @@ class PlanningScene {
   /// Whether point `i` of the ISF surface (pyramid level 0, as in Correspondences::scene_index)
   /// is a virtual point, not a measured one.
   bool IsVirtualSurfacePoint(int i) const {
-    return i >= 0 && i < static_cast<int>(surface_virtual_.size()) &&
-           surface_virtual_[static_cast<size_t>(i)] != 0;
+    return i >= first_virtual_surface_point_ && i < pyramid_.level(0).points.cols();
   }
   double prepare_ms() const { return times_.total_ms; }
   const ScenePreparationTimes& times() const { return times_; }
@@ -160,7 +158,8 @@ class PlanningScene {
   std::optional<BinCollisionChecker> bin_solids_;
   int input_points_ = 0;
   int virtual_points_ = 0;
-  std::vector<uint8_t> surface_virtual_;  ///< Per level-0 surface point: 1 = virtual.
+  /// The level-0 surface's virtual points are its last ones, from this index on.
+  int first_virtual_surface_point_ = std::numeric_limits<int>::max();
   double floor_noise_ = 0.0;
   std::optional<BinModel> bin_;
   Eigen::Isometry3d X_BC_ = Eigen::Isometry3d::Identity();  ///< bin_->X_CB⁻¹.

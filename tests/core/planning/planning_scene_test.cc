@@ -114,7 +114,8 @@ TEST(PlanningSceneTest, TheSurfaceKnowsWhichOfItsPointsAreVirtual) {
     EXPECT_LT(std::min(std::abs(std::abs(p.x()) - 0.030), std::abs(std::abs(p.y()) - 0.010)), 0.002)
         << i;
   }
-  // All the walls are surface (none lies in the table's band, which is cut off below).
+  // The walls' lowest points lie in the table's band, left out of the surface (273 of the 457
+  // virtual points are surface).
   EXPECT_GT(flagged, with->virtual_points() / 2);
   EXPECT_LE(flagged, with->virtual_points());
   // The measured top face is not flagged: its points are the first of the surface.
