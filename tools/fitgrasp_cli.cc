@@ -609,11 +609,12 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--unit-scale", plan.unit_scale, "Multiply coordinates (0.001 for mm)")
       ->capture_default_str();
   plan_cmd
-      ->add_option("--gripper", plan.grippers,
-                   "Gripper YAML, a folder holding gripper.yaml, or a shipped gripper's name "
-                   "(default, flat_pad, thin_pad, narrow_pad, bore, pin, plate, bar); several "
-                   "(repeated or comma-separated) are a tool set: each plans, one ranked list "
-                   "names whose grasp is whose")
+      ->add_option(
+          "--gripper", plan.grippers,
+          "Gripper YAML, a folder holding gripper.yaml, or a shipped gripper's name "
+          "(default, flat_pad, thin_pad, narrow_pad, bore, small_bore, pin, plate, bar); several "
+          "(repeated or comma-separated) are a tool set: each plans, one ranked list "
+          "names whose grasp is whose")
       ->delimiter(',')
       ->capture_default_str();
   plan_cmd->add_option("--explorer", plan.explorer, "baseline (k-means + guided sampling)")

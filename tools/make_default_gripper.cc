@@ -3,7 +3,7 @@
 // electric parallel gripper. The YAML beside the meshes is written by hand; this tool only makes
 // the finger bodies and their contact faces, in the gripper frame G at the reference width.
 //
-//   make_default_gripper [--design groove|pin|flat|plate|bar|thin|narrow|bore] OUT_DIR
+//   make_default_gripper [--design groove|pin|flat|plate|bar|thin|narrow|bore|small_bore] OUT_DIR
 //
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
 // `radius` about the x axis through the grasp centre, cut `depth` deep into the inner
@@ -73,17 +73,25 @@ constexpr PadDesign kThinPad = {0.006, 0.014, 0.005};
 constexpr PadDesign kNarrowPad = {0.006, 0.014, 0.002};
 constexpr double kPadRelief = 0.002;
 constexpr double kFlatTipChamfer = 0.002;
-// Bore design (grippers/bore, an internal grip): each finger is a thin blade whose outer face
-// is a convex arc of radius kBoreReferenceWidth / 2 about the z axis, kBoreHalfChord either side
-// of the y axis, from the fingertip up kBoreBandHeight; above the band the blade is set back so
-// only the band touches a bore. The blades go into a bore closed and open against its wall.
-constexpr double kBoreReferenceWidth = 0.012;  // Arc apex to arc apex: a 12 mm bore fits both.
-constexpr double kBoreHalfChord = 0.0035;
-constexpr double kBoreThickness = 0.0025;  // Arc apex to the blade's back (toward the centre).
-constexpr double kBoreTipZ = 0.004;
-constexpr double kBoreBandHeight = 0.008;
-constexpr double kBoreRelief = 0.0015;  // Above the band: the apex set back by this much.
-constexpr double kBoreUpperHalfChord = 0.003;
+// Bore designs (an internal grip): each finger is a thin blade whose outer face is a convex
+// arc of radius reference_width / 2 about the z axis, half_chord either side of the y axis, from
+// the fingertip up band_height; above the band the blade is set back so only the band touches a
+// bore. The blades go into a bore closed and open against its wall. grippers/bore is made for
+// 10-18 mm bores; grippers/small_bore's blades are cut to 2/3 the size for the 8 mm bore of a
+// gear lying flat (the 12 mm blades' corners stand 2.9 mm off the axis, an 8 mm bore's wall
+// 1.9 mm there, so they do not go in), with a 3 mm arc, tighter than the bore: a blade off the
+// axis then touches at its apex, not at a corner.
+struct BoreDesign {
+  double reference_width;   // Arc apex to arc apex: a bore of this diameter fits both.
+  double half_chord;        // Along x.
+  double thickness;         // Arc apex to the blade's back (toward the centre).
+  double tip_z;             // Fingertip end, below the grasp centre.
+  double band_height;       // Contact band, from the fingertip up.
+  double relief;            // Above the band: the apex set back by this much.
+  double upper_half_chord;  // The blade above the band, along x.
+};
+constexpr BoreDesign kBore = {0.012, 0.0035, 0.0025, 0.004, 0.008, 0.0015, 0.003};
+constexpr BoreDesign kSmallBore = {0.006, 0.0023, 0.0017, 0.004, 0.008, 0.001, 0.002};
 
 struct FingerGeometry {
   std::vector<Eigen::Vector2d> outline;  // (y, z), counter-clockwise.
@@ -184,21 +192,21 @@ struct BladeGeometry {
   std::vector<Eigen::Vector2d> arc;    // (x, y) contact arc, walked counter-clockwise.
 };
 
-BladeGeometry PositiveBlade() {
-  const double radius = 0.5 * kBoreReferenceWidth;
-  const double back = radius - kBoreThickness;
+BladeGeometry PositiveBlade(const BoreDesign& d) {
+  const double radius = 0.5 * d.reference_width;
+  const double back = radius - d.thickness;
   BladeGeometry g;
-  g.band = {{-kBoreHalfChord, back}, {kBoreHalfChord, back}};
+  g.band = {{-d.half_chord, back}, {d.half_chord, back}};
   for (int i = 0; i <= kArcSegments; ++i) {
-    const double x = kBoreHalfChord - 2.0 * kBoreHalfChord * i / kArcSegments;
+    const double x = d.half_chord - 2.0 * d.half_chord * i / kArcSegments;
     g.arc.emplace_back(x, std::sqrt(radius * radius - x * x));
   }
   g.band.insert(g.band.end(), g.arc.begin(), g.arc.end());
-  const double top = radius - kBoreRelief;
-  g.upper = {{-kBoreUpperHalfChord, back},
-             {kBoreUpperHalfChord, back},
-             {kBoreUpperHalfChord, top},
-             {-kBoreUpperHalfChord, top}};
+  const double top = radius - d.relief;
+  g.upper = {{-d.upper_half_chord, back},
+             {d.upper_half_chord, back},
+             {d.upper_half_chord, top},
+             {-d.upper_half_chord, top}};
   return g;
 }
 
@@ -209,10 +217,11 @@ std::vector<Eigen::Vector2d> MirrorY(const std::vector<Eigen::Vector2d>& path) {
   return m;
 }
 
-int WriteBlade(const std::filesystem::path& dir, const std::string& side, const BladeGeometry& g) {
+int WriteBlade(const std::filesystem::path& dir, const std::string& side, const BoreDesign& d,
+               const BladeGeometry& g) {
   // (u, v, w) = (x, y, z).
-  const double band_top = kBoreTipZ - kBoreBandHeight;
-  auto band = fitgrasp::ExtrudePolygon(g.band, band_top, kBoreTipZ);
+  const double band_top = d.tip_z - d.band_height;
+  auto band = fitgrasp::ExtrudePolygon(g.band, band_top, d.tip_z);
   auto upper = fitgrasp::ExtrudePolygon(g.upper, kRootZ, band_top);
   if (!band.ok() || !upper.ok()) {
     std::fprintf(stderr, "finger %s: %s\n", side.c_str(),
@@ -221,7 +230,7 @@ int WriteBlade(const std::filesystem::path& dir, const std::string& side, const 
   }
   fitgrasp::TriangleMesh body = *band;
   fitgrasp::AppendMesh(*upper, &body);
-  const fitgrasp::TriangleMesh contact = fitgrasp::ExtrudePolyline(g.arc, band_top, kBoreTipZ);
+  const fitgrasp::TriangleMesh contact = fitgrasp::ExtrudePolyline(g.arc, band_top, d.tip_z);
   return WriteFingerMeshes(dir, side, body, contact);
 }
 
@@ -233,8 +242,9 @@ int main(int argc, char** argv) {
   std::string out;
   app.add_option("--design", design,
                  "groove (grippers/default), pin, flat (flat_pad), plate, bar, thin (thin_pad), "
-                 "narrow (narrow_pad) or bore")
-      ->check(CLI::IsMember({"groove", "pin", "flat", "plate", "bar", "thin", "narrow", "bore"}))
+                 "narrow (narrow_pad), bore or small_bore")
+      ->check(CLI::IsMember(
+          {"groove", "pin", "flat", "plate", "bar", "thin", "narrow", "bore", "small_bore"}))
       ->capture_default_str();
   app.add_option("OUT_DIR", out, "Folder the four finger STL files are written to")->required();
   CLI11_PARSE(app, argc, argv);
@@ -252,11 +262,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot create %s: %s\n", out.c_str(), error.message().c_str());
     return 1;
   }
-  if (design == "bore") {
-    const BladeGeometry positive = PositiveBlade();
+  const std::map<std::string, BoreDesign> bores = {{"bore", kBore}, {"small_bore", kSmallBore}};
+  const auto bore = bores.find(design);
+  if (bore != bores.end()) {
+    const BladeGeometry positive = PositiveBlade(bore->second);
     const BladeGeometry negative{MirrorY(positive.band), MirrorY(positive.upper),
                                  MirrorY(positive.arc)};
-    return WriteBlade(dir, "negative", negative) | WriteBlade(dir, "positive", positive);
+    return WriteBlade(dir, "negative", bore->second, negative) |
+           WriteBlade(dir, "positive", bore->second, positive);
   }
   const GrooveDesign& design_groove = design == "pin" ? kPinGroove : kDefaultGroove;
   const FingerGeometry positive =

@@ -211,6 +211,7 @@ struct SeedRun {
   std::optional<IsfResult> fit;      ///< ISF's fit, when it has a free rotation.
   std::optional<FreeRotation> free;  ///< Its free rotation.
   std::optional<IsfResult> checked;  ///< The fit Check saw, when spins or slides are on.
+  bool on_rim_centre = false;        ///< The fit was moved onto its bore's rim centre.
 };
 
 bool Tilting(const PlannerOptions& o) {
@@ -271,6 +272,45 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
     } else if (!aligned->empty()) {
       fit = std::move(aligned->front().fit);
       if (fit.ok()) onto_shaft(fit, fit->X_CG.linear().col(0));
+    }
+  }
+  // Blades in a small bore are centred on its rim, the measured edge of the face around it.
+  if (o.centre_on_bore_rim && gripper.grip() == GripKind::kInternal && fit.ok() && fit->ok()) {
+    if (const std::optional<BoreRim> rim =
+            RimCentre(scene.pyramid(), fit->X_CG, 0.5 * fit->width,
+                      gripper.contact_samples(0).p_GP.row(2).maxCoeff())) {
+      // Onto the bore's axis: the approach turned onto it (the least turn), through the centre.
+      Eigen::Isometry3d X_CG = fit->X_CG;
+      X_CG.linear() = Eigen::Quaterniond::FromTwoVectors(fit->X_CG.linear().col(2), rim->axis_C)
+                          .toRotationMatrix() *
+                      fit->X_CG.linear();
+      X_CG.translation() =
+          rim->centre_C + rim->axis_C * rim->axis_C.dot(fit->X_CG.translation() - rim->centre_C);
+      // Opened no wider than the rim less the clearance: blades stop at the wall. A rim the
+      // jaw cannot open to (or close inside) is no grasp for it.
+      const double rim_width = 2.0 * (rim->radius - o.bore_rim_clearance);
+      if (rim_width > gripper.max_width() || rim_width < gripper.min_width()) {
+        run.aligned.reason = "width_limit";
+        run.aligned.detail = absl::StrCat("the bore's rim is ", 2e3 * rim->radius,
+                                          " mm across, outside the jaw's range");
+        run.aligned.regret = 1.0;
+        return run;
+      }
+      const double width = std::max(std::min(fit->width, rim_width), gripper.min_width());
+      IsfResult moved = RescoreMovedFit(gripper, scene.pyramid(), *fit, X_CG, width, o.isf);
+      if (moved.ok()) {
+        fit = std::move(moved);
+        run.on_rim_centre = true;
+        run.fit.reset();  // Its tilted members would stand where ISF's fit did, off the rim.
+      }
+    }
+    // Without its rim the fit stands on virtual walls alone, which a small bore's sampling puts
+    // off its axis (on a simulated gear bore such a fit stood 0.96 mm off).
+    if (!run.on_rim_centre) {
+      run.aligned.reason = "no_bore_rim";
+      run.aligned.detail = "no rim of a bore seen around the fitted blades";
+      run.aligned.regret = 1.0;
+      return run;
     }
   }
   if ((o.free_rotation_spin_step > 0.0 || o.free_translation_slide_step > 0.0) && fit.ok() &&
@@ -336,7 +376,7 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
     FreeRotation approach{.axis = o.explorer.pose.approach_axis_C.normalized(),
                           .point = run.checked->X_CG.translation()};
     // Blades in a bore are spun about the bore's axis, not about their own grasp point.
-    if (o.spin_about_bore_centre && gripper.grip() == GripKind::kInternal) {
+    if (o.spin_about_bore_centre && gripper.grip() == GripKind::kInternal && !run.on_rim_centre) {
       const Eigen::Matrix3Xd& p_GP = gripper.contact_samples(0).p_GP;
       if (const std::optional<Eigen::Vector3d> centre =
               BoreCentre(scene.pyramid(), run.checked->X_CG, 0.5 * run.checked->width,

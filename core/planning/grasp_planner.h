@@ -116,6 +116,13 @@ struct PlannerOptions {
   /// An internal grip's blades are spun about the axis of the bore they stand in (BoreCentre,
   /// fitted to the scene's wall points) rather than about their grasp point, when it is found.
   bool spin_about_bore_centre = true;
+  /// An internal grip's fit is moved across the approach onto the centre of its bore's rim (
+  /// RimCentre, the measured edge of the face around the bore) before it is checked, and then
+  /// spun about that axis. Off by default; grippers/small_bore turns it on.
+  bool centre_on_bore_rim = false;
+  /// ... and opened no wider than the rim's diameter less twice this (m): the rim's points lie
+  /// a fraction of a sample outside its edge, and the blades stop at the wall.
+  double bore_rim_clearance = 0.0002;
   /// Slid family members: a fit that was a new grasp and leaves a translation free (a shaft
   /// slides along a groove, flat pads over two parallel walls) is also moved along each free
   /// direction by ±step, ±2·step, ... up to max_slide (m; step 0 = none), and each copy that

@@ -116,6 +116,10 @@ const std::vector<Entry>& Entries() {
                     "turn a groove's fit onto the shaft axis the scene shows (0/1)"),
       FITGRASP_REAL("shaft_axis_min_turn", shaft_axis_min_turn, 0.0, 0.17,
                     "smallest turn onto the shaft axis that is made, rad"),
+      FITGRASP_FLAG("centre_on_bore_rim", centre_on_bore_rim,
+                    "move an internal grip onto the centre of its bore's rim (0/1)"),
+      FITGRASP_REAL("bore_rim_clearance", bore_rim_clearance, 0.0, 0.005,
+                    "a rim-centred grip opens to the rim's diameter less twice this, m"),
       FITGRASP_FLAG("spin_about_bore_centre", spin_about_bore_centre,
                     "spin an internal grip about its bore's fitted axis (0/1)"),
       FITGRASP_FLAG("free_rotation_polish_tilted", free_rotation.polish_tilted,
@@ -162,6 +166,13 @@ const std::vector<Entry>& Entries() {
                     "virtual walls below sharp part edges (0/1)"),
       FITGRASP_REAL("side_completion_max_depth", scene.side_completion.max_depth, 0.0, 0.2,
                     "deepest a virtual wall reaches below its edge, m (0 = to the lower level)"),
+      FITGRASP_REAL("xsc_edge_fit_radius", scene.side_completion.edge_fit_radius, 0.0, 0.2, "x"),
+      FITGRASP_REAL("xsc_long_edge_fit_radius", scene.side_completion.long_edge_fit_radius, 0.0,
+                    0.2, "x"),
+      FITGRASP_REAL("xsc_cell", scene.side_completion.cell, 0.0, 0.2, "x"),
+      FITGRASP_REAL("xsc_edge_offset", scene.side_completion.edge_offset, 0.0, 0.2, "x"),
+      FITGRASP_REAL("xsc_boundary_radius", scene.side_completion.boundary_radius, 0.0, 0.2, "x"),
+      FITGRASP_REAL("xsc_max_line_rms", scene.side_completion.max_line_rms, 0.0, 0.2, "x"),
   };
   return *entries;
 }

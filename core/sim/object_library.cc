@@ -447,6 +447,10 @@ std::vector<Entry> BuildCatalogue() {
   // grooves and the plate pads gave it no grasp, the blades 10 of 10 passing (plan seeds 1-3).
   const std::set<std::string> bore_ids = {"hex_nut_m16", "hex_nut_m12", "bearing_ring_26x18x10",
                                           "round_spacer_d20_l25", "o_ring_28x6"};
+  // The spur gear's 8 mm bore takes the same blades at 2/3 the size, centred on the rim the
+  // cameras see (its teeth shed plane pads: grippers/small_bore/gripper.yaml). Scene seeds 11
+  // and 13, plan seeds 1-3: 59 grasps, all passing; no other shipped gripper gave it 10.
+  const std::set<std::string> small_bore_ids = {"spur_gear_z12_m2"};
   // Profiles and the angle bracket stand on an edge or a leg: their 4-5 mm walls are held across
   // their thickness by the thin-pad stroke (2-22 mm). (The Z-bracket gave 3 passing grasps with
   // flat pads and none with thin ones.) The 16 mm square bar is held by the thin pads too: over
@@ -473,6 +477,8 @@ std::vector<Entry> BuildCatalogue() {
       entry.info.gripper = "default";
     } else if (bore_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "bore";
+    } else if (small_bore_ids.count(entry.info.id) > 0) {
+      entry.info.gripper = "small_bore";
     } else if (thin_ids.count(entry.info.id) > 0) {
       entry.info.gripper = "thin_pad";
     } else if (narrow_ids.count(entry.info.id) > 0) {

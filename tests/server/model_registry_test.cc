@@ -21,8 +21,8 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
 
   const std::vector<GripperInfo> grippers = registry.List();
-  // bar, bore, default, flat_pad, narrow_pad, pin, plate, thin_pad.
-  ASSERT_EQ(grippers.size(), 8u);
+  // bar, bore, default, flat_pad, narrow_pad, pin, plate, small_bore, thin_pad.
+  ASSERT_EQ(grippers.size(), 9u);
   EXPECT_EQ(grippers[0].name, "bar");  // plate's low pads, 10 mm wide.
   EXPECT_FALSE(grippers[0].is_default);
   EXPECT_EQ(grippers[1].name, "bore");
@@ -36,8 +36,10 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   EXPECT_EQ(grippers[5].name, "pin");
   EXPECT_DOUBLE_EQ(grippers[5].min_width, 0.008);
   EXPECT_EQ(grippers[6].name, "plate");
-  EXPECT_EQ(grippers[7].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
-  EXPECT_DOUBLE_EQ(grippers[7].min_width, 0.002);
+  EXPECT_EQ(grippers[7].name, "small_bore");  // bore's blades at 2/3 the size.
+  EXPECT_DOUBLE_EQ(grippers[7].max_width, 0.010);
+  EXPECT_EQ(grippers[8].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
+  EXPECT_DOUBLE_EQ(grippers[8].min_width, 0.002);
   EXPECT_THAT(grippers[2].source, HasSubstr("file:"));
   EXPECT_EQ(grippers[2].sha256.size(), 64u);
   EXPECT_DOUBLE_EQ(grippers[2].max_width, 0.030);
@@ -131,14 +133,15 @@ TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
   const testing::GripperFiles files = testing::DefaultGripperFiles();
   ASSERT_THAT(one.Register(files.yaml, files.meshes, false), IsOk());
 
-  EXPECT_THAT(registry.Find("vacuum"), StatusIs(absl::StatusCode::kNotFound,
-                                                HasSubstr("unknown gripper 'vacuum' (loaded: "
-                                                          "bar, bore, default, flat_pad, "
-                                                          "narrow_pad, pin, plate, thin_pad)")));
-  // No configured default: the only gripper is the default, of eight none is.
+  EXPECT_THAT(registry.Find("vacuum"),
+              StatusIs(absl::StatusCode::kNotFound, HasSubstr("unknown gripper 'vacuum' (loaded: "
+                                                              "bar, bore, default, flat_pad, "
+                                                              "narrow_pad, pin, plate, small_bore, "
+                                                              "thin_pad)")));
+  // No configured default: the only gripper is the default, of nine none is.
   EXPECT_THAT(one.Find(""), IsOk());
   EXPECT_THAT(registry.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition,
-                                          HasSubstr("no default gripper (8 loaded)")));
+                                          HasSubstr("no default gripper (9 loaded)")));
   EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 

@@ -1,6 +1,7 @@
 #include "core/fitting/bore_centre.h"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -73,6 +74,78 @@ TEST(BoreCentreTest, TwoShortOppositeArcsOrAnotherRadiusGiveNoCentre) {
                           {.radial_band = 0.002, .max_radius_error = 0.001})
                    .has_value());  // A 15 mm bore expected, an 18 mm one found.
   EXPECT_FALSE(BoreCentre(wall, OffAxisGrasp(0.0, 0.0), 0.009, 0.006, 0.008).has_value());
+}
+
+// A part's top face at z = -5 mm around an 8 mm bore about the z axis, out to 9 mm, sampled on a
+// 0.8 mm grid (a camera's pixels, not aligned with the bore), normals along -z; no wall points,
+// as a camera above a small bore sees it; and the floor through the bore at z = +5 mm. Points
+// of the face are kept where `keep(x, y)`.
+ScenePyramid TopFaceAroundBore(const std::function<bool(double, double)>& keep) {
+  const double step = 0.0008;
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -0.0093; x <= 0.0093; x += step) {
+    for (double y = -0.0091; y <= 0.0091; y += step) {
+      const double r = std::hypot(x, y);
+      if (r < 0.004) {
+        p.emplace_back(x, y, 0.005);
+      } else if (r <= 0.009 && keep(x, y)) {
+        p.emplace_back(x, y, -0.005);
+      } else {
+        continue;
+      }
+      n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  return *ScenePyramid::Build(testing::CloudFrom(p, n));
+}
+
+// The blades' tips end 4 mm past the grasp point, above the floor seen through the bore.
+constexpr double kTipZ = 0.004;
+
+TEST(RimCentreTest, FindsAnEightMillimetreBoresAxisFromItsTopFaceAlone) {
+  const ScenePyramid scene = TopFaceAroundBore([](double, double) { return true; });
+  // A fit 0.8 mm off the axis, tilted 3°, its blades 7.4 mm apart.
+  const Eigen::Isometry3d X_CG =
+      testing::Pose(Eigen::Vector3d(0.0006, -0.0005, 0.0), Eigen::Vector3d(0.05, 0.0, 0.0));
+
+  const std::optional<BoreRim> rim = RimCentre(scene, X_CG, 0.0037, kTipZ);
+
+  ASSERT_TRUE(rim.has_value());
+  EXPECT_LT(rim->centre_C.head<2>().norm(), 1e-4);  // 0.02 mm.
+  EXPECT_NEAR(rim->centre_C.z(), -0.005, 1e-9);     // On the top face.
+  EXPECT_NEAR(rim->axis_C.z(), 1.0, 1e-9);          // Into the bore.
+  EXPECT_GE(rim->radius, 0.004);                    // No face point lies inside the rim ...
+  EXPECT_LT(rim->radius, 0.0043);                   // ... and the grid leaves little gap: 4.08.
+  EXPECT_EQ(rim->sectors, 24);
+}
+
+TEST(RimCentreTest, AFaceThinnedNextToItsNearEdgeMovesTheCentreLess) {
+  // The cameras drop the face's pixels next to a depth jump: here within 0.8 mm of the rim over
+  // a quarter of it (|angle| < 45° about +x).
+  const ScenePyramid scene = TopFaceAroundBore([](double x, double y) {
+    return std::hypot(x, y) > 0.0048 || std::abs(std::atan2(y, x)) > 0.25 * std::numbers::pi;
+  });
+
+  const std::optional<BoreRim> rim =
+      RimCentre(scene, testing::Pose({0, 0, 0}, {0, 0, 0}), 0.0037, kTipZ);
+
+  ASSERT_TRUE(rim.has_value());
+  // The largest empty circle moves toward the gap by less than the gap is deep.
+  EXPECT_GT(rim->centre_C.x(), 0.0);
+  EXPECT_LT(rim->centre_C.x(), 0.0005);  // 0.30 mm.
+  EXPECT_LT(std::abs(rim->centre_C.y()), 2e-4);
+}
+
+TEST(RimCentreTest, HalfAFaceOrAnotherSizeOfBoreGivesNoRim) {
+  const ScenePyramid half = TopFaceAroundBore([](double x, double) { return x > 0.0; });
+  const ScenePyramid whole = TopFaceAroundBore([](double, double) { return true; });
+  const Eigen::Isometry3d X_CG = testing::Pose({0, 0, 0}, {0, 0, 0});
+
+  EXPECT_FALSE(RimCentre(half, X_CG, 0.0037, kTipZ).has_value());
+  EXPECT_FALSE(RimCentre(whole, X_CG, 0.0007, kTipZ).has_value());  // A 1.4 mm bore expected.
+  EXPECT_FALSE(RimCentre(whole, X_CG, 0.0055, kTipZ).has_value());  // An 11 mm one.
+  // The fingertips below the top face: no face above them.
+  EXPECT_FALSE(RimCentre(whole, X_CG, 0.0037, -0.006).has_value());
 }
 
 }  // namespace

@@ -249,6 +249,75 @@ TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
   }
 }
 
+// A gear lying on the table (camera at the origin, looking down +z): its top face at z = 0.49 m
+// from its 8 mm bore out to 14 mm, the table at 0.5 m around it and through the bore, on a
+// 0.8 mm grid not aligned with the bore; no wall points, as cameras above a small bore see it,
+// and the face's pixels within 0.8 mm of the rim dropped over a quarter of it (|angle| < 45°
+// about +x), as they are next to a depth jump.
+PointCloud GearBoreOnTable(double drop_within) {
+  const double step = 0.0008;
+  std::mt19937 rng(5);
+  std::normal_distribution<double> depth(0.0, 0.0003);
+  std::uniform_real_distribution<double> jitter(-0.2 * step, 0.2 * step);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x0 = -0.04 + 0.00031; x0 <= 0.04; x0 += step) {
+    for (double y0 = -0.04 + 0.00017; y0 <= 0.04; y0 += step) {
+      const double x = x0 + jitter(rng), y = y0 + jitter(rng), r = std::hypot(x, y);
+      if (r < 0.004 || r > 0.014) {
+        p.emplace_back(x, y, 0.5 + depth(rng));
+      } else if (r > drop_within || std::abs(std::atan2(y, x)) > 0.25 * M_PI) {
+        p.emplace_back(x, y, 0.49 + depth(rng));
+      } else {
+        continue;
+      }
+      n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  PointCloud cloud = testing::CloudFrom(p, n);
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
+// grippers/small_bore centres its blades on the bore's rim, the edge of the top face the camera
+// saw, and spins them about it. Side completion's virtual wall, the only wall in the cloud, is
+// where the face's sampling ends: the fits on it alone stand farther off the axis. (Plan seeds
+// 1-8: 8-11 grasps at most 0.15-0.19 mm off the axis; on the wall 0.56-1.58 mm.)
+TEST(GraspPlannerTest, SmallBoreBladesStandOnTheRimsAxis) {
+  const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/small_bore"));
+  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
+  PlanRequest request = ShippedRequest(gripper, GearBoreOnTable(0.0048), 2, 12, 60);
+  ASSERT_TRUE(request.options.centre_on_bore_rim);
+  const GraspPlanner planner;
+
+  const auto on_rim = planner.Plan(gripper, volume, request);
+  request.options.centre_on_bore_rim = false;
+  const auto on_wall = planner.Plan(gripper, volume, request);
+
+  ASSERT_TRUE(on_rim.ok()) << on_rim.status();
+  ASSERT_TRUE(on_wall.ok()) << on_wall.status();
+  auto farthest = [](const PlanResult& r) {
+    double off = 0.0;
+    for (const GraspCandidate& g : r.grasps) {
+      off = std::max(off, g.X_CG.translation().head<2>().norm());
+    }
+    return off;
+  };
+  EXPECT_GE(on_rim->grasps.size(), 10u);
+  for (const GraspCandidate& g : on_rim->grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_GT(g.width, 0.0074);  // Opened to the rim less 0.2 mm a side, or short of it.
+    EXPECT_LT(g.width, 0.0080);
+    EXPECT_GT(g.approach_C.z(), std::cos(0.09));
+  }
+  EXPECT_LT(farthest(*on_rim), 0.0004);
+  EXPECT_GT(farthest(*on_wall), farthest(*on_rim));
+  std::printf(
+      "gear bore: %zu grasps at most %.2f mm off the axis on the rim, %zu at %.2f on the "
+      "wall\n",
+      on_rim->grasps.size(), 1e3 * farthest(*on_rim), on_wall->grasps.size(),
+      1e3 * farthest(*on_wall));
+}
+
 // grippers/plate's 5 mm pads hold a 6 mm bar across its width with their tips above the table;
 // grippers/flat_pad's 14 mm pads, lifted clear of the table, keep too little of their face on it.
 // (Plan seeds 1-8 gave 3-6 grasps with the plate pads, 2-4 with flat_pad's; seed 4: 6 and 2.
