@@ -47,4 +47,4 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   reach_cone_half_angle: 0.087
   centre_on_bore_rim: 1     # centre on the rim the cameras saw: fits on the virtual wall of an 8 mm
                             # bore stood 0.5-1.0 mm off its axis, and the spur gear's grasps passed
-                            # 15 of 60 (scene seeds 11 and 13, plan seeds 1-3; 59 of 59 on the rim)
+                            # 6 of 51 (scene seeds 11 and 13, plan seeds 1-3; 59 of 59 on the rim)
