@@ -305,7 +305,8 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
       }
     }
     // Without its rim the fit stands on virtual walls alone, which a small bore's sampling puts
-    // off its axis (on a simulated gear bore such a fit stood 0.96 mm off).
+    // off its axis (fits on them stood 0.5-1.0 mm off a simulated gear bore's, and 6 of their 51
+    // grasps passed).
     if (!run.on_rim_centre) {
       run.aligned.reason = "no_bore_rim";
       run.aligned.detail = "no rim of a bore seen around the fitted blades";
