@@ -11,6 +11,7 @@
 #include <Eigen/Dense>
 
 namespace fitgrasp {
+
 std::optional<Eigen::Vector3d> BoreCentre(const ScenePyramid& scene, const Eigen::Isometry3d& X_CG,
                                           double radius, double z_min_G, double z_max_G,
                                           const BoreCentreOptions& options) {
@@ -151,7 +152,9 @@ std::optional<BoreRim> RimCentre(const ScenePyramid& scene, const Eigen::Isometr
   // A centre at the end of the search is not the bore's: the fit stands beside it.
   if (centre.norm() > 0.9 * options.search) return std::nullopt;
   if (best < radius - options.max_radius_shortfall || best > outer) return std::nullopt;
-  return BoreRim{X_CF * Eigen::Vector3d(centre.x(), centre.y(), height_F), axis_C, best,
+  Eigen::Isometry3d X_CG_rim = X_CF;
+  X_CG_rim.translation() = X_CF * Eigen::Vector3d(centre.x(), centre.y(), 0.0);
+  return BoreRim{X_CF * Eigen::Vector3d(centre.x(), centre.y(), height_F), axis_C, X_CG_rim, best,
                  static_cast<int>(sectors)};
 }
 

@@ -64,21 +64,24 @@ struct RimCentreOptions {
 struct BoreRim {
   Eigen::Vector3d centre_C;  ///< The rim circle's centre, on the top face's plane.
   Eigen::Vector3d axis_C;    ///< Into the bore: against the top face's mean normal.
-  double radius = 0.0;       ///< The rim circle's.
-  int sectors = 0;           ///< Sectors the top face fills about the grasp's axis.
+  /// The grasp turned onto axis_C (the least turn of its approach) and moved across it onto
+  /// the axis, at the grasp's own height.
+  Eigen::Isometry3d X_CG;
+  double radius = 0.0;  ///< The rim circle's.
+  int sectors = 0;      ///< Sectors the top face fills about the grasp's axis.
 };
 
 /// Past the paper: a round bore's rim, the edge of the top face around it, in C. Of the scene's
-/// level-0 points above the blades (z_G < z_top_G) within the ring [radius - inner_band,
-/// radius + outer_band] about the grasp's z_G axis, those facing back along the approach are
-/// the top face. The bore's axis is against their mean normal; across it, the rim is the largest
-/// circle with none of them inside (their sampling only ever ends outside the edge). On the
-/// 8 mm bore of a simulated gear lying flat it stood 0.25 and 0.49 mm off the axis with radii
-/// 4.02 and 4.08 mm; circles fitted to each sector's innermost point stood 0.38 and 0.58 mm off.
-/// Unlike BoreCentre it uses only measured points: a small bore's wall is hardly in the cloud,
-/// and side completion stands its virtual wall where the top face's sampling ends (on an 8 mm
-/// gear bore 0.5-1.0 mm off the axis, which pressed one blade 0.75-0.9 mm into the wall).
-/// nullopt when too few sectors hold a rim point or the circle's radius is off.
+/// level-0 points above the blades (z_G < z_top_G) within radius + outer_band + search of the
+/// grasp's z_G axis, those facing back along the approach are the top face. The bore's axis is
+/// against their mean normal; across it, the rim is the largest circle with none of them inside
+/// (their sampling only ever ends outside the edge). On the 8 mm bore of a simulated gear lying
+/// flat it stood 0.25 and 0.49 mm off the axis with radii 4.02 and 4.08 mm; circles fitted to each
+/// sector's innermost point stood 0.38 and 0.58 mm off. Unlike BoreCentre it uses only measured
+/// points: a small bore's wall is hardly in the cloud, and side completion stands its virtual wall
+/// where the top face's sampling ends (on an 8 mm gear bore 0.5-1.0 mm off the axis, which pressed
+/// one blade 0.75-0.9 mm into the wall). nullopt when the face fills too few sectors, the circle
+/// stands at the end of the search, or its radius is off.
 std::optional<BoreRim> RimCentre(const ScenePyramid& scene, const Eigen::Isometry3d& X_CG,
                                  double radius, double z_top_G,
                                  const RimCentreOptions& options = {});

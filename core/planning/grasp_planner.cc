@@ -279,13 +279,6 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
     if (const std::optional<BoreRim> rim =
             RimCentre(scene.pyramid(), fit->X_CG, 0.5 * fit->width,
                       gripper.contact_samples(0).p_GP.row(2).maxCoeff())) {
-      // Onto the bore's axis: the approach turned onto it (the least turn), through the centre.
-      Eigen::Isometry3d X_CG = fit->X_CG;
-      X_CG.linear() = Eigen::Quaterniond::FromTwoVectors(fit->X_CG.linear().col(2), rim->axis_C)
-                          .toRotationMatrix() *
-                      fit->X_CG.linear();
-      X_CG.translation() =
-          rim->centre_C + rim->axis_C * rim->axis_C.dot(fit->X_CG.translation() - rim->centre_C);
       // Opened no wider than the rim less the clearance: blades stop at the wall. A rim the
       // jaw cannot open to (or close inside) is no grasp for it.
       const double rim_width = 2.0 * (rim->radius - o.bore_rim_clearance);
@@ -296,8 +289,9 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
         run.aligned.regret = 1.0;
         return run;
       }
-      const double width = std::max(std::min(fit->width, rim_width), gripper.min_width());
-      IsfResult moved = RescoreMovedFit(gripper, scene.pyramid(), *fit, X_CG, width, o.isf);
+      // Onto the bore's axis (ISF keeps the width within the stroke).
+      IsfResult moved = RescoreMovedFit(gripper, scene.pyramid(), *fit, rim->X_CG,
+                                        std::min(fit->width, rim_width), o.isf);
       if (moved.ok()) {
         fit = std::move(moved);
         run.on_rim_centre = true;

@@ -166,13 +166,6 @@ const std::vector<Entry>& Entries() {
                     "virtual walls below sharp part edges (0/1)"),
       FITGRASP_REAL("side_completion_max_depth", scene.side_completion.max_depth, 0.0, 0.2,
                     "deepest a virtual wall reaches below its edge, m (0 = to the lower level)"),
-      FITGRASP_REAL("xsc_edge_fit_radius", scene.side_completion.edge_fit_radius, 0.0, 0.2, "x"),
-      FITGRASP_REAL("xsc_long_edge_fit_radius", scene.side_completion.long_edge_fit_radius, 0.0,
-                    0.2, "x"),
-      FITGRASP_REAL("xsc_cell", scene.side_completion.cell, 0.0, 0.2, "x"),
-      FITGRASP_REAL("xsc_edge_offset", scene.side_completion.edge_offset, 0.0, 0.2, "x"),
-      FITGRASP_REAL("xsc_boundary_radius", scene.side_completion.boundary_radius, 0.0, 0.2, "x"),
-      FITGRASP_REAL("xsc_max_line_rms", scene.side_completion.max_line_rms, 0.0, 0.2, "x"),
   };
   return *entries;
 }

@@ -117,6 +117,9 @@ TEST(RimCentreTest, FindsAnEightMillimetreBoresAxisFromItsTopFaceAlone) {
   EXPECT_GE(rim->radius, 0.004);                    // No face point lies inside the rim ...
   EXPECT_LT(rim->radius, 0.0043);                   // ... and the grid leaves little gap: 4.08.
   EXPECT_EQ(rim->sectors, 24);
+  // The grasp moved onto the axis at its own height, its approach turned down the bore.
+  EXPECT_LT(rim->X_CG.translation().norm(), 1e-4);
+  EXPECT_NEAR(rim->X_CG.linear().col(2).z(), 1.0, 1e-9);
 }
 
 TEST(RimCentreTest, AFaceThinnedNextToItsNearEdgeMovesTheCentreLess) {

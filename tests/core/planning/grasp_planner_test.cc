@@ -254,7 +254,7 @@ TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
 // 0.8 mm grid not aligned with the bore; no wall points, as cameras above a small bore see it,
 // and the face's pixels within 0.8 mm of the rim dropped over a quarter of it (|angle| < 45°
 // about +x), as they are next to a depth jump.
-PointCloud GearBoreOnTable(double drop_within) {
+PointCloud GearBoreOnTable() {
   const double step = 0.0008;
   std::mt19937 rng(5);
   std::normal_distribution<double> depth(0.0, 0.0003);
@@ -265,7 +265,7 @@ PointCloud GearBoreOnTable(double drop_within) {
       const double x = x0 + jitter(rng), y = y0 + jitter(rng), r = std::hypot(x, y);
       if (r < 0.004 || r > 0.014) {
         p.emplace_back(x, y, 0.5 + depth(rng));
-      } else if (r > drop_within || std::abs(std::atan2(y, x)) > 0.25 * M_PI) {
+      } else if (r > 0.0048 || std::abs(std::atan2(y, x)) > 0.25 * M_PI) {
         p.emplace_back(x, y, 0.49 + depth(rng));
       } else {
         continue;
@@ -285,7 +285,7 @@ PointCloud GearBoreOnTable(double drop_within) {
 TEST(GraspPlannerTest, SmallBoreBladesStandOnTheRimsAxis) {
   const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/small_bore"));
   const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
-  PlanRequest request = ShippedRequest(gripper, GearBoreOnTable(0.0048), 2, 12, 60);
+  PlanRequest request = ShippedRequest(gripper, GearBoreOnTable(), 2, 12, 60);
   ASSERT_TRUE(request.options.centre_on_bore_rim);
   const GraspPlanner planner;
 
