@@ -6,6 +6,7 @@ fitgrasp_add_library(fitgrasp_planning
     bin_model.cc
     explorer.cc
     finger_seating.cc
+    flat_parts.cc
     grasp_collision_checker.cc
     grasp_planner.cc
     planner_overrides.cc

@@ -142,6 +142,9 @@ const std::vector<Entry>& Entries() {
                     "seed origin beyond the anchor along the approach, m"),
       FITGRASP_REAL("seed_cone_half_angle", explorer.pose.cone_half_angle, 0.0, 3.1416,
                     "seed approach cone, rad"),
+      FITGRASP_REAL(
+          "seed_floor_clearance", explorer.pose.floor_clearance, 0.0, 0.05,
+          "seeds beside a low part start with the fingertips this far above the floor, m"),
       FITGRASP_INT("seed_centre_steps", explorer.pose.centre_steps, 0, 20,
                    "lateral mean-shift steps of a seed toward its neighbourhood's centroid"),
       FITGRASP_INT("isf_levels", isf.levels, 1, 8, "ISF pyramid levels (L)"),
@@ -166,6 +169,14 @@ const std::vector<Entry>& Entries() {
                     "virtual walls below sharp part edges (0/1)"),
       FITGRASP_REAL("side_completion_max_depth", scene.side_completion.max_depth, 0.0, 0.2,
                     "deepest a virtual wall reaches below its edge, m (0 = to the lower level)"),
+      FITGRASP_REAL("side_completion_min_step", scene.side_completion.min_step, 0.0005, 0.05,
+                    "smallest height drop below an edge that gets a virtual wall, m"),
+      FITGRASP_REAL("side_completion_spacing", scene.side_completion.spacing, 0.0002, 0.01,
+                    "spacing of the virtual points down a wall, m"),
+      FITGRASP_INT("side_completion_look_ahead", scene.side_completion.look_ahead_cells, 1, 20,
+                   "cells beyond an edge whose highest level a virtual wall goes down to"),
+      FITGRASP_REAL("flat_part_min_height", scene.flat_parts.min_height, 0.0, 0.005,
+                    "find parts lying flat this high and up, below the floor margin, m (0 = off)"),
   };
   return *entries;
 }

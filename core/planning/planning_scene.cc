@@ -82,6 +82,25 @@ absl::Status Validate(const ScenePreparationOptions& o) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "scene.isf_floor_band_sigmas must be >= 0, got %g", o.isf_floor_band_sigmas));
   }
+  const FlatPartOptions& f = o.flat_parts;
+  if (!(f.min_height >= 0.0) || !(f.max_height > f.min_height) || f.max_height > 0.02) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "scene.flat_parts needs 0 <= min_height < max_height <= 0.02 m, got %g and %g",
+        f.min_height, f.max_height));
+  }
+  if (!(f.radius > 0.0) || f.radius > 0.01 || !(f.edge_radius > 0.0) || f.edge_radius > 0.01 ||
+      f.min_points < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "scene.flat_parts.radius and edge_radius must be in (0, 0.01] m and min_points >= 1, "
+        "got %g, %g and %d",
+        f.radius, f.edge_radius, f.min_points));
+  }
+  if (!(f.max_beside_higher >= 0.0 && f.max_beside_higher <= 1.0) ||
+      !(f.edge_support >= 0.0 && f.edge_support <= 1.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "scene.flat_parts.max_beside_higher and edge_support must be in [0, 1], got %g and %g",
+        f.max_beside_higher, f.edge_support));
+  }
   if (!(o.bin_sample_spacing > 0.0) || !(o.obstacle_cell > 0.0)) {
     return absl::InvalidArgumentError(
         "scene.bin_sample_spacing and scene.obstacle_cell must be > 0");
@@ -150,13 +169,38 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   FITGRASP_ASSIGN_OR_RETURN(PointCloud cloud, ThinWithNormals(cloud_C, options, pool, &times));
   lap();
   const Eigen::Isometry3d X_BC = bin ? bin->X_CB.inverse() : Eigen::Isometry3d::Identity();
+  // Parts flatter than the floor margin, told apart from the floor (off by default).
+  std::vector<FlatPartRole> roles;
+  int flat_parts = 0;
+  if (bin && options.flat_parts.min_height > 0.0) {
+    PlaneFit floor;
+    floor.normal = bin->X_CB.linear().col(2);
+    floor.offset = -floor.normal.dot(bin->X_CB.translation());
+    FlatParts flat = FindFlatParts(
+        &cloud, floor,
+        [&](int i) {
+          const Eigen::Vector3d p = cloud.points.col(i);
+          return (!roi_C || roi_C->Contains(p)) &&
+                 InsideBin(*bin, X_BC, options.bin_wall_margin, -kFloorDepthTolerance,
+                           options.bin_height_margin, p);
+        },
+        options.flat_parts);
+    roles = std::move(flat.role);
+    flat_parts = flat.parts;
+  }
+  auto role = [&roles](int i) {
+    return i < static_cast<int>(roles.size()) ? roles[static_cast<size_t>(i)]
+                                              : FlatPartRole::kOther;
+  };
   std::vector<int> inside;
   inside.reserve(static_cast<size_t>(cloud.size()));
   for (int i = 0; i < cloud.size(); ++i) {
     const Eigen::Vector3d p = cloud.points.col(i);
     if (roi_C && !roi_C->Contains(p)) continue;
-    if (bin && !InsideBin(*bin, X_BC, options.bin_wall_margin, options.bin_wall_margin,
-                          options.bin_height_margin, p)) {
+    if (role(i) == FlatPartRole::kFloor) continue;  // Floor noise past the margin too.
+    if (bin && role(i) != FlatPartRole::kFlatPart &&
+        !InsideBin(*bin, X_BC, options.bin_wall_margin, options.bin_wall_margin,
+                   options.bin_height_margin, p)) {
       continue;
     }
     inside.push_back(i);
@@ -255,6 +299,15 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
                                       options.bin_height_margin, p)) {
         continue;
       }
+      if (!roles.empty()) {
+        // Flat parts told apart from the floor: their points and the virtual walls (at the
+        // cloud's end) are fitted down to the floor, the floor's points are not.
+        if (i >= measured_points || role(i) == FlatPartRole::kFlatPart) {
+          keep.push_back(i);
+          continue;
+        }
+        if (role(i) == FlatPartRole::kFloor) continue;
+      }
       if (band > 0.0) {  // Within the band above the floor or the noise just below it.
         const double h = plane->normal.dot(p) + plane->offset;
         if (h < band && h > -kFloorDepthTolerance) continue;
@@ -284,9 +337,17 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
       return;
     }
     Eigen::Matrix3Xd obstacles = cloud.points;
+    if (!roles.empty()) {  // Without the floor's points: the bin model's floor stands for them.
+      int n = 0;
+      for (int i = 0; i < cloud.size(); ++i) {
+        if (role(i) != FlatPartRole::kFloor) obstacles.col(n++) = cloud.points.col(i);
+      }
+      obstacles.conservativeResize(3, n);
+    }
     if (bin) {
       const Eigen::Matrix3Xd walls = SampleBinSurfaces(*bin, options.bin_sample_spacing);
-      obstacles.conservativeResize(3, cloud.size() + walls.cols());
+      const long n = obstacles.cols();
+      obstacles.conservativeResize(3, n + walls.cols());
       obstacles.rightCols(walls.cols()) = walls;
     }
     checker.emplace(obstacles, options.obstacle_cell);
@@ -316,6 +377,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   scene.support_plane_ = std::move(plane);
   scene.input_points_ = cloud_C.size();
   scene.virtual_points_ = virtual_points;
+  scene.flat_parts_ = flat_parts;
   scene.first_virtual_surface_point_ = first_virtual;
   scene.floor_noise_ = floor_noise;
   scene.estimated_normals_ = estimated;

@@ -13,6 +13,7 @@
 #include "core/geometry/point_cloud.h"
 #include "core/planning/bin_collision.h"
 #include "core/planning/bin_model.h"
+#include "core/planning/flat_parts.h"
 #include "core/planning/grasp_collision_checker.h"
 #include "core/planning/side_completion.h"
 
@@ -64,6 +65,14 @@ struct ScenePreparationOptions {
   /// [0, 0.005]; 0 keeps the floor.
   double isf_floor_band = 0.002;
   double isf_floor_band_sigmas = 2.0;  ///< >= 0.
+  /// Past the paper, off by default: with a bin model, parts lying flat lower than
+  /// bin_wall_margin (washers) are found by their neighbourhoods' median height (FindFlatParts).
+  /// Their points join the region, flattened onto the part's height, and the ISF surface. The
+  /// floor points it tells apart leave the ISF surface and the obstacle points (the bin model's
+  /// floor samples and solids stand in for them, so fingertips may come closer to the floor than
+  /// its noise), and virtual walls reach the floor in the ISF surface. For grippers that pick
+  /// washers (grippers/washer).
+  FlatPartOptions flat_parts = {};
 };
 
 /// Where the preparation of a scene spent its time, milliseconds.
@@ -130,6 +139,8 @@ class PlanningScene {
   /// Robust σ of the support plane's points about it, metres (0 without a plane, or with
   /// fewer than 100 points on it): the sensor's depth noise on the floor.
   double floor_noise() const { return floor_noise_; }
+  /// Flat parts FindFlatParts found (0 unless flat_parts.min_height > 0).
+  int flat_parts() const { return flat_parts_; }
   /// Virtual points added below sharp edges (part of cloud(), at its end).
   int virtual_points() const { return virtual_points_; }
   /// Whether point `i` of the ISF surface (pyramid level 0, as in Correspondences::scene_index)
@@ -158,6 +169,7 @@ class PlanningScene {
   std::optional<BinCollisionChecker> bin_solids_;
   int input_points_ = 0;
   int virtual_points_ = 0;
+  int flat_parts_ = 0;
   /// The level-0 surface's virtual points are its last ones, from this index on.
   int first_virtual_surface_point_ = std::numeric_limits<int>::max();
   double floor_noise_ = 0.0;

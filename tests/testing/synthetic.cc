@@ -141,6 +141,25 @@ PointCloud BoxOnTable(double half_x, double half_y, double top_z, uint64_t seed,
 
 PointCloud FlatBarOnTable() { return BoxOnTable(0.030, 0.010, 0.494, 5); }
 
+PointCloud WasherOnTable(double thickness, double bore_radius, double outer_radius, uint64_t seed) {
+  constexpr double kSpacing = 0.0009;
+  std::mt19937 rng(static_cast<uint32_t>(seed));
+  std::normal_distribution<double> depth(0.0, 0.0009);
+  std::uniform_real_distribution<double> jitter(-0.2 * kSpacing, 0.2 * kSpacing);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x0 = -0.1 + 0.00031; x0 <= 0.1; x0 += kSpacing) {
+    for (double y0 = -0.1 + 0.00017; y0 <= 0.1; y0 += kSpacing) {
+      const double x = x0 + jitter(rng), y = y0 + jitter(rng), r = std::hypot(x, y);
+      const bool on_washer = r >= bore_radius && r <= outer_radius;
+      p.emplace_back(x, y, 0.5 - (on_washer ? thickness : 0.0) + depth(rng));
+      n.emplace_back(0.0, 0.0, -1.0);
+    }
+  }
+  PointCloud cloud = CloudFrom(p, n);
+  cloud.sensor_origin = Eigen::Vector3d::Zero();
+  return cloud;
+}
+
 PointCloud TableOnly(double table_z, double spacing) {
   PointCloud cloud;
   const int n = static_cast<int>(std::round(0.2 / spacing)) + 1;

@@ -60,6 +60,13 @@ PointCloud BoxOnTable(double half_x, double half_y, double top_z, uint64_t seed,
 /// BoxOnTable of a 60 x 20 x 6 mm flat bar lying along x (its sides hidden).
 PointCloud FlatBarOnTable();
 
+/// What a camera at the origin looking down +z sees of a washer lying flat on a table at z = 0.5
+/// (BinOnTable's floor), centred on the z axis: the table (0.2 m square) and, for bore_radius <=
+/// r <= outer_radius, the washer's top face `thickness` above it, on a 0.9 mm grid with 0.9 mm
+/// of depth noise (the simulated bins' at 0.65 m) drawn from `seed`. outer_radius 0: the table
+/// alone. Normals -z, sensor origin set.
+PointCloud WasherOnTable(double thickness, double bore_radius, double outer_radius, uint64_t seed);
+
 /// Only the table of ShaftOnTable: nothing a 10-30 mm jaw can grasp.
 PointCloud TableOnly(double table_z = 0.5, double spacing = 0.001);
 

@@ -72,6 +72,48 @@ TEST(PlanningSceneTest, TheFloorBandIsLeftOutOfTheSurfaceAndWidensWithFloorNoise
   EXPECT_LT(SurfaceHeights(*noisy).minCoeff(), 0.006);
 }
 
+// A 2 mm washer in 0.9 mm of floor noise: without flat parts a sprinkle of its points (those
+// the noise lifts past the 3 mm floor margin) is the region, and the fitted surface keeps what
+// clears the floor band. With them the washer is one part, flattened onto its height, in the
+// region and the surface down to the floor; the floor's points leave the surface and the
+// obstacles.
+TEST(PlanningSceneTest, FlatPartsJoinTheRegionAndTheFloorLeavesTheObstacles) {
+  const PointCloud cloud = testing::WasherOnTable(0.002, 0.00525, 0.013, 2);
+  ScenePreparationOptions on;
+  on.flat_parts.min_height = 0.0012;
+  on.side_completion.enabled = true;  // As grippers/washer/gripper.yaml sets it.
+  on.side_completion.min_step = 0.0015;
+  on.side_completion.spacing = 0.0005;
+  on.side_completion.look_ahead_cells = 2;
+  const auto off = PlanningScene::Build(cloud, std::nullopt, testing::BinOnTable());
+  const auto flat = PlanningScene::Build(cloud, std::nullopt, testing::BinOnTable(), on);
+
+  ASSERT_TRUE(off.ok()) << off.status();
+  ASSERT_TRUE(flat.ok()) << flat.status();
+  EXPECT_EQ(off->flat_parts(), 0);
+  EXPECT_EQ(flat->flat_parts(), 1);
+  EXPECT_LT(off->region().size(), 100);
+  EXPECT_GT(flat->region().size(), 250);
+  for (int i = 0; i < flat->region().size(); ++i) {
+    EXPECT_LT(flat->region().points.col(i).head<2>().norm(), 0.014);
+  }
+  for (int i = 0; i < flat->region().size(); ++i) {
+    EXPECT_NEAR(flat->region().points(2, i), 0.498, 0.0003);  // Flattened onto its 2 mm.
+  }
+  // The surface: the washer's face and its virtual walls, nothing of the floor.
+  const Eigen::Matrix3Xd& surface = flat->pyramid().level(0).points;
+  EXPECT_EQ(surface.cols(), flat->region().size() + flat->virtual_points());
+  EXPECT_GT(flat->virtual_points(), 100);
+  auto on_walls = [](const Eigen::Matrix3Xd& p) {
+    int n = 0;
+    for (int i = 0; i < p.cols(); ++i) n += p.col(i).head<2>().norm() < 0.0145;
+    return n;
+  };
+  EXPECT_EQ(on_walls(surface), surface.cols());
+  // Without the floor's points the obstacles are the washer, the virtual walls and the bin.
+  EXPECT_LT(flat->obstacles().size(), off->obstacles().size() - off->cloud().size() * 9 / 10);
+}
+
 TEST(PlanningSceneTest, WithoutABinOnlyASupportingPlaneIsLeftOutOfTheSurface) {
   // On a table the table goes. A slab's front face is the dominant plane too, but its back
   // face lies behind it: not a support, so both faces stay a surface.
