@@ -18,7 +18,7 @@ root="$(cd "$(dirname "$0")/.." && pwd)"
 clutter="${CLUTTER:-light}"
 seeds="${SEEDS:-1 2 3 4 5}"
 gripper="${GRIPPER:-$root/grippers/default}"
-[ -n "${TOOLSET:-}" ] && gripper=default,flat_pad,thin_pad,narrow_pad,bore,small_bore,pin,plate,bar
+[ -n "${TOOLSET:-}" ] && gripper=default,flat_pad,thin_pad,narrow_pad,bore,small_bore,washer,pin,plate,bar
 objects=()
 if [ -n "${OBJECTS:-}" ]; then
   objects=(--objects "$OBJECTS")

@@ -41,7 +41,7 @@ for id in $ids; do
     "$sim" --out "$dir" --ids "$id" --objects 1 --seed "$scene_seed" --quiet
   fi
   if [ -n "${TOOLSET:-}" ]; then
-    gripper=default,flat_pad,thin_pad,narrow_pad,bore,small_bore,pin,plate,bar
+    gripper=default,flat_pad,thin_pad,narrow_pad,bore,small_bore,washer,pin,plate,bar
   else
     gripper="${GRIPPER:-$root/grippers/$(python3 -c 'import json,sys; print(next(o["gripper"] for o in map(json.loads, sys.stdin) if o["id"] == sys.argv[1]))' "$id" <<< "$library")}"
   fi

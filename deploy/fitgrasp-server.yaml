@@ -34,7 +34,7 @@ limits:
   max_registered_grippers: 32
   # Most grippers in one PlanRequest.tool_set. They plan one after another on one plan thread,
   # each with its own time budget.
-  max_tool_set: 9
+  max_tool_set: 10
 
 planner:
   # Used when a request does not set them. The other planner settings are the planner's own

@@ -32,9 +32,9 @@ struct LimitOptions {
   int max_isf_runs = 100'000;        ///< Largest overrides.max_isf_runs.
   double max_time_budget_s = 30.0;   ///< Largest overrides.time_budget_s.
   int max_registered_grippers = 32;  ///< Grippers RegisterGripper may add.
-  /// Most grippers in one PlanRequest.tool_set, 1..64: the nine shipped ones. They plan one after
+  /// Most grippers in one PlanRequest.tool_set, 1..64: the ten shipped ones. They plan one after
   /// another, so a tool set holds its plan thread up to this many time budgets.
-  int max_tool_set = 9;
+  int max_tool_set = 10;
 };
 
 /// Planner settings of requests that do not set them (the rest are PlannerOptions' defaults).

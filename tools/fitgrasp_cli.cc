@@ -612,7 +612,8 @@ int main(int argc, char** argv) {
       ->add_option(
           "--gripper", plan.grippers,
           "Gripper YAML, a folder holding gripper.yaml, or a shipped gripper's name "
-          "(default, flat_pad, thin_pad, narrow_pad, bore, small_bore, pin, plate, bar); several "
+          "(default, flat_pad, thin_pad, narrow_pad, bore, small_bore, washer, pin, plate, bar); "
+          "several "
           "(repeated or comma-separated) are a tool set: each plans, one ranked list "
           "names whose grasp is whose")
       ->delimiter(',')

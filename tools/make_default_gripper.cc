@@ -3,7 +3,8 @@
 // electric parallel gripper. The YAML beside the meshes is written by hand; this tool only makes
 // the finger bodies and their contact faces, in the gripper frame G at the reference width.
 //
-//   make_default_gripper [--design groove|pin|flat|plate|bar|thin|narrow|bore|small_bore] OUT_DIR
+//   make_default_gripper [--design groove|pin|flat|plate|bar|thin|narrow|bore|small_bore|washer]
+//                        OUT_DIR
 //
 // Geometry (metres): finger j sits on side s_j·y. Its groove is a circular arc of radius
 // `radius` about the x axis through the grasp centre, cut `depth` deep into the inner
@@ -80,7 +81,8 @@ constexpr double kFlatTipChamfer = 0.002;
 // 10-18 mm bores; grippers/small_bore's blades are cut to 2/3 the size for the 8 mm bore of a
 // gear lying flat (the 12 mm blades' corners stand 2.9 mm off the axis, an 8 mm bore's wall
 // 1.9 mm there, so they do not go in), with a 3 mm arc, tighter than the bore: a blade off the
-// axis then touches at its apex, not at a corner.
+// axis then touches at its apex, not at a corner. grippers/washer's band is only 2 mm tall, for
+// the 2-3 mm bore wall of a washer lying flat.
 struct BoreDesign {
   double reference_width;   // Arc apex to arc apex: a bore of this diameter fits both.
   double half_chord;        // Along x.
@@ -92,6 +94,9 @@ struct BoreDesign {
 };
 constexpr BoreDesign kBore = {0.012, 0.0035, 0.0025, 0.004, 0.008, 0.0015, 0.003};
 constexpr BoreDesign kSmallBore = {0.006, 0.0023, 0.0017, 0.004, 0.008, 0.001, 0.002};
+// Washers lying flat: a 2 mm band at the very tip (the bore's wall is 2-3 mm tall), a 4 mm arc
+// tighter than a 10.5 mm bore, the blade above set back only 0.5 mm.
+constexpr BoreDesign kWasher = {0.008, 0.0028, 0.002, 0.004, 0.002, 0.0005, 0.0025};
 
 struct FingerGeometry {
   std::vector<Eigen::Vector2d> outline;  // (y, z), counter-clockwise.
@@ -242,9 +247,9 @@ int main(int argc, char** argv) {
   std::string out;
   app.add_option("--design", design,
                  "groove (grippers/default), pin, flat (flat_pad), plate, bar, thin (thin_pad), "
-                 "narrow (narrow_pad), bore or small_bore")
-      ->check(CLI::IsMember(
-          {"groove", "pin", "flat", "plate", "bar", "thin", "narrow", "bore", "small_bore"}))
+                 "narrow (narrow_pad), bore, small_bore or washer")
+      ->check(CLI::IsMember({"groove", "pin", "flat", "plate", "bar", "thin", "narrow", "bore",
+                             "small_bore", "washer"}))
       ->capture_default_str();
   app.add_option("OUT_DIR", out, "Folder the four finger STL files are written to")->required();
   CLI11_PARSE(app, argc, argv);
@@ -262,7 +267,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "cannot create %s: %s\n", out.c_str(), error.message().c_str());
     return 1;
   }
-  const std::map<std::string, BoreDesign> bores = {{"bore", kBore}, {"small_bore", kSmallBore}};
+  const std::map<std::string, BoreDesign> bores = {
+      {"bore", kBore}, {"small_bore", kSmallBore}, {"washer", kWasher}};
   const auto bore = bores.find(design);
   if (bore != bores.end()) {
     const BladeGeometry positive = PositiveBlade(bore->second);

@@ -165,7 +165,7 @@ TEST_F(GraspClientServerTest, ListsTheServersGrippers) {
   const auto grippers = client_->ListGrippers();
 
   ASSERT_THAT(grippers, IsOk());
-  ASSERT_EQ(grippers->size(), 9u);  // The nine shipped grippers, by name: bar, bore, default, ...
+  ASSERT_EQ(grippers->size(), 10u);  // The ten shipped grippers, by name: bar, bore, default, ...
   EXPECT_EQ((*grippers)[2].name, "default");
   EXPECT_NEAR((*grippers)[2].min_width, 0.010, 1e-12);
 }

@@ -21,8 +21,8 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   ASSERT_THAT(registry.LoadFolder(testing::SourcePath("grippers")), IsOk());
 
   const std::vector<GripperInfo> grippers = registry.List();
-  // bar, bore, default, flat_pad, narrow_pad, pin, plate, small_bore, thin_pad.
-  ASSERT_EQ(grippers.size(), 9u);
+  // bar, bore, default, flat_pad, narrow_pad, pin, plate, small_bore, thin_pad, washer.
+  ASSERT_EQ(grippers.size(), 10u);
   EXPECT_EQ(grippers[0].name, "bar");  // plate's low pads, 10 mm wide.
   EXPECT_FALSE(grippers[0].is_default);
   EXPECT_EQ(grippers[1].name, "bore");
@@ -40,6 +40,8 @@ TEST(ModelRegistryTest, LoadsTheShippedGripperFolder) {
   EXPECT_DOUBLE_EQ(grippers[7].max_width, 0.010);
   EXPECT_EQ(grippers[8].name, "thin_pad");  // Narrower pads than flat_pad, on another stroke.
   EXPECT_DOUBLE_EQ(grippers[8].min_width, 0.002);
+  EXPECT_EQ(grippers[9].name, "washer");  // Blades 2 mm tall, for washers lying flat.
+  EXPECT_DOUBLE_EQ(grippers[9].max_width, 0.020);
   EXPECT_THAT(grippers[2].source, HasSubstr("file:"));
   EXPECT_EQ(grippers[2].sha256.size(), 64u);
   EXPECT_DOUBLE_EQ(grippers[2].max_width, 0.030);
@@ -137,11 +139,11 @@ TEST(ModelRegistryTest, FindNamesTheKnownGrippers) {
               StatusIs(absl::StatusCode::kNotFound, HasSubstr("unknown gripper 'vacuum' (loaded: "
                                                               "bar, bore, default, flat_pad, "
                                                               "narrow_pad, pin, plate, small_bore, "
-                                                              "thin_pad)")));
-  // No configured default: the only gripper is the default, of nine none is.
+                                                              "thin_pad, washer)")));
+  // No configured default: the only gripper is the default, of ten none is.
   EXPECT_THAT(one.Find(""), IsOk());
   EXPECT_THAT(registry.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition,
-                                          HasSubstr("no default gripper (9 loaded)")));
+                                          HasSubstr("no default gripper (10 loaded)")));
   EXPECT_THAT(empty.Find(""), StatusIs(absl::StatusCode::kFailedPrecondition));
 }
 

@@ -177,8 +177,9 @@ std::vector<BadPlan> BadPlans() {
        grpc::StatusCode::INVALID_ARGUMENT,
        "PlanRequest.gripper 'default' and tool_set [pin, plate] are both set"},
       {"ToolSetOverTheLimit",
-       ToolSet({"default", "pin", "plate", "bore", "flat_pad", "thin_pad", "a", "b", "c", "d"}),
-       grpc::StatusCode::INVALID_ARGUMENT, "tool_set names 10 grippers; this server's limit is 9"},
+       ToolSet(
+           {"default", "pin", "plate", "bore", "flat_pad", "thin_pad", "a", "b", "c", "d", "e"}),
+       grpc::StatusCode::INVALID_ARGUMENT, "tool_set names 11 grippers; this server's limit is 10"},
       {"EmptyNameInAToolSet", ToolSet({"default", ""}), grpc::StatusCode::INVALID_ARGUMENT,
        "tool_set[1] is empty"},
       {"BadPlannerSettingInAToolSet",

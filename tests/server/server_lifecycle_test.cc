@@ -153,8 +153,8 @@ TEST(ServerLifecycleTest, ServerInfoReportsVersionsLimitsGrippersAndTheEmptyDete
   EXPECT_EQ(info->limits.queue_depth, 3);
   EXPECT_EQ(info->limits.max_cloud_points, 250'000);
   EXPECT_GE(info->limits.max_receive_message_bytes, 12 * 250'000);
-  EXPECT_EQ(info->limits.max_tool_set, 9);  // limits.max_tool_set, unset in the test config.
-  ASSERT_EQ(info->grippers.size(), 9u);     // The nine shipped grippers/ folders.
+  EXPECT_EQ(info->limits.max_tool_set, 10);  // limits.max_tool_set, unset in the test config.
+  ASSERT_EQ(info->grippers.size(), 10u);     // The ten shipped grippers/ folders.
   EXPECT_EQ(info->grippers[0].sha256.size(), 64u);
   EXPECT_EQ(info->default_gripper, "default");
   ASSERT_EQ(info->models.size(), 1u);
@@ -163,7 +163,7 @@ TEST(ServerLifecycleTest, ServerInfoReportsVersionsLimitsGrippersAndTheEmptyDete
   EXPECT_THAT(info->explorers, Contains("baseline"));
   EXPECT_EQ(info->planner_options.size(), ListPlannerOverrides().size());
   ASSERT_THAT(grippers, IsOk());
-  ASSERT_EQ(grippers->size(), 9u);
+  ASSERT_EQ(grippers->size(), 10u);
   EXPECT_EQ((*grippers)[0].sha256, info->grippers[0].sha256);
 }
 

@@ -3,7 +3,8 @@
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(failures "")
 foreach(pair "default:groove" "pin:pin" "flat_pad:flat" "plate:plate" "bar:bar"
-        "thin_pad:thin" "narrow_pad:narrow" "bore:bore" "small_bore:small_bore")
+        "thin_pad:thin" "narrow_pad:narrow" "bore:bore" "small_bore:small_bore"
+        "washer:washer")
   string(REPLACE ":" ";" parts "${pair}")
   list(GET parts 0 gripper)
   list(GET parts 1 design)
@@ -42,4 +43,4 @@ if(failures)
   string(REPLACE ";" "\n  " text "${failures}")
   message(FATAL_ERROR "shipped meshes:\n  ${text}")
 endif()
-message(STATUS "9 grippers' finger meshes and the demo part match their generators")
+message(STATUS "10 grippers' finger meshes and the demo part match their generators")

@@ -318,6 +318,51 @@ TEST(GraspPlannerTest, SmallBoreBladesStandOnTheRimsAxis) {
       1e3 * farthest(*on_wall));
 }
 
+// grippers/washer picks a 2 mm fender washer lying flat in a bin, lower than the floor margin
+// and in 0.9 mm of depth noise: FindFlatParts tells it from the floor, its 2 mm blades open in the
+// bore 0.5 mm above the floor (the floor's noisy points are no obstacle then, the bin model's
+// floor is). Without flat parts the washer is floor noise to the planner. (Noise seeds 1-9, plan
+// seeds 1-2: 5-10 grasps, 0.08-0.89 mm off the axis, 9.14-10.05 mm wide, none without.)
+TEST(GraspPlannerTest, WasherBladesOpenInTheBoreOfAWasherFlatterThanTheFloorMargin) {
+  const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/washer"));
+  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
+  PlanRequest request =
+      ShippedRequest(gripper, testing::WasherOnTable(0.002, 0.00525, 0.013, 1), 1, 10, 60);
+  request.bin = testing::BinOnTable();
+  ASSERT_GT(request.options.scene.flat_parts.min_height, 0.0);
+  const GraspPlanner planner;
+
+  const auto with = planner.Plan(gripper, volume, request);
+  request.options.scene.flat_parts.min_height = 0.0;
+  const auto without = planner.Plan(gripper, volume, request);
+
+  ASSERT_TRUE(with.ok()) << with.status();
+  ASSERT_TRUE(without.ok()) << without.status();
+  EXPECT_GE(with->grasps.size(), 8u);
+  double off = 0.0, narrowest = 1.0, widest = 0.0;
+  for (const GraspCandidate& g : with->grasps) {
+    EXPECT_TRUE(g.collision_free);
+    // The 10.5 mm bore less the 0.2 mm rim clearance a side, or short of it: a stray point in
+    // the bore shrinks the rim; never wider.
+    EXPECT_GT(g.width, 0.009);
+    EXPECT_LT(g.width, 0.0105);
+    narrowest = std::min(narrowest, g.width);
+    widest = std::max(widest, g.width);
+    EXPECT_GT(g.approach_C.z(), std::cos(0.09));
+    // The fingertips, 4 mm past the grasp point, stand 0.5 mm above the floor (z = 0.5).
+    const double tip_above_floor = 0.5 - (g.X_CG.translation().z() + 0.004 * g.approach_C.z());
+    EXPECT_GT(tip_above_floor, 0.0004);
+    EXPECT_LT(tip_above_floor, 0.0012);
+    off = std::max(off, g.X_CG.translation().head<2>().norm());
+  }
+  EXPECT_LT(off, 0.0005);
+  EXPECT_TRUE(without->grasps.empty());
+  std::printf(
+      "fender washer: %zu grasps at most %.2f mm off the axis, %.2f-%.2f mm wide; %zu without "
+      "flat parts\n",
+      with->grasps.size(), 1e3 * off, 1e3 * narrowest, 1e3 * widest, without->grasps.size());
+}
+
 // grippers/plate's 5 mm pads hold a 6 mm bar across its width with their tips above the table;
 // grippers/flat_pad's 14 mm pads, lifted clear of the table, keep too little of their face on it.
 // (Plan seeds 1-8 gave 3-6 grasps with the plate pads, 2-4 with flat_pad's; seed 4: 6 and 2.

@@ -104,7 +104,7 @@ TEST(ObjectLibraryTest, EveryPartNamesAShippedGripperWhoseStrokeHoldsItsFeature)
     EXPECT_LE(info.grasp.width, gripper->max_width()) << info.id;
   }
   EXPECT_EQ(used, (std::set<std::string>{"bar", "bore", "default", "flat_pad", "narrow_pad", "pin",
-                                         "plate", "small_bore", "thin_pad"}));
+                                         "plate", "small_bore", "thin_pad", "washer"}));
 }
 
 TEST(ObjectLibraryTest, MeshesAreDeterministic) {
