@@ -56,7 +56,8 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
   std::vector<double> h;
   for (size_t k = 0; k < low.size(); ++k) {
     h.clear();
-    for (const Neighbor& m : low_index.WithinRadius(q_low.col(static_cast<long>(k)), options.radius)) {
+    for (const Neighbor& m :
+         low_index.WithinRadius(q_low.col(static_cast<long>(k)), options.radius)) {
       h.push_back(height[static_cast<size_t>(low[static_cast<size_t>(m.index)])]);
     }
     up[k] = Median(&h) >= options.min_height ? 1 : 0;

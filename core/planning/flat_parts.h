@@ -31,7 +31,7 @@ struct FlatPartOptions {
   /// ... keeping the points with at least this fraction of their neighbours (within `radius`)
   /// drawn too.
   double edge_support = 0.4;
-  int min_points = 30;     ///< Fewer points are noise, not a part (a washer has 100-300).
+  int min_points = 30;  ///< Fewer points are noise, not a part (a simulated washer has ~420).
 };
 
 /// What FindFlatParts made of the cloud's points.

@@ -8,7 +8,7 @@
 # distance between the two arc apexes, so a bore of diameter D is held at width D.
 format_version: 1
 name: washer
-description: "Parallel jaw, internal grip, washers lying flat: 9-20 mm bores, 2 mm-tall blades"
+description: "Parallel jaw, internal grip, washers lying flat: 8-20 mm bores, 2 mm-tall blades"
 units: m
 grip: internal              # the blades open to grip
 width:
