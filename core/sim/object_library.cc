@@ -453,7 +453,7 @@ std::vector<Entry> BuildCatalogue() {
   const std::set<std::string> small_bore_ids = {"spur_gear_z12_m2"};
   // Washers lying flat (2-3 mm, lower than the floor margin) take blades 2 mm tall, with the
   // washers told apart from the floor by their neighbourhoods' height (grippers/washer).
-  // Scene seeds 11 and 13, plan seeds 1-3: 117 grasps, all passing; no other gripper gave any.
+  // Scene seeds 11 and 13, plan seeds 1-3: 116 grasps, all passing; no other gripper gave any.
   const std::set<std::string> washer_ids = {"flat_washer_m16", "fender_washer_m10"};
   // Profiles and the angle bracket stand on an edge or a leg: their 4-5 mm walls are held across
   // their thickness by the thin-pad stroke (2-22 mm). (The Z-bracket gave 3 passing grasps with
