@@ -113,12 +113,12 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
     h.clear();
     for (int k : members) h.push_back(height[static_cast<size_t>(low[static_cast<size_t>(k)])]);
     const double top = Median(&h);
-    // The part's edge, again: on the first radius a point in a bore up to a millimetre from its
+    // The part's edge, again: on the first radius a point in a bore up to 1.25 mm from its
     // edge still has a median above min_height (most of its neighbours are the ring's). Over
     // edge_radius the mean height (the better estimate in Gaussian noise: on a synthetic 2 mm
-    // washer the median over 1.5 mm put points up to 1.7 mm into its bore, the mean over 2 mm
-    // 1.0 mm) against half the part's top decides, and the point itself must stand no more than
-    // a noise σ below that half.
+    // washer sampled every 1.5 mm the median over 1.5 mm put points up to 1.7 mm into its bore,
+    // the mean over 2 mm 1.0 mm) against half the part's top decides, and the point itself must
+    // stand no more than a noise σ below that half.
     std::vector<int> near;
     for (int k : members) {
       for (const Neighbor& m : low_index.WithinRadius(q_low.col(k), options.radius)) {

@@ -26,7 +26,7 @@ struct FlatPartOptions {
   double max_beside_higher = 0.1;
   double radius = 0.0025;  ///< Neighbourhood radius in the support plane, metres.
   /// A found part's edge is then drawn where the mean height over this radius crosses half the
-  /// part's, metres: the first radius puts it up to 1 mm into a washer's bore ...
+  /// part's, metres: the first radius put it up to 1.25 mm into the fender washer's bore ...
   double edge_radius = 0.002;
   /// ... keeping the points with at least this fraction of their neighbours (within `radius`)
   /// drawn too.

@@ -274,7 +274,8 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
       if (fit.ok()) onto_shaft(fit, fit->X_CG.linear().col(0));
     }
   }
-  // Blades in a small bore are centred on its rim, the measured edge of the face around it.
+  // Blades in a small bore or a washer's are centred on its rim, the measured edge of the face
+  // around it.
   if (o.centre_on_bore_rim && gripper.grip() == GripKind::kInternal && fit.ok() && fit->ok()) {
     if (const std::optional<BoreRim> rim =
             RimCentre(scene.pyramid(), fit->X_CG, 0.5 * fit->width,

@@ -34,6 +34,14 @@ constexpr double kFloorDepthTolerance = 0.005;
 // of interest that misses the cloud.
 constexpr int kMinFloorPoints = 100;
 
+// The bin's inner floor as a plane in C, its normal +z_B (up out of the bin).
+PlaneFit BinFloor(const BinModel& bin) {
+  PlaneFit floor;
+  floor.normal = bin.X_CB.linear().col(2);
+  floor.offset = -floor.normal.dot(bin.X_CB.translation());
+  return floor;
+}
+
 // Floor noise σ̂ = 1.4826 · MAD of the signed distances of the points within
 // kFloorDepthTolerance of the plane (parts touching the floor are few of them); 0 when fewer
 // than 100 are. `plane` is oriented toward the sensor; `behind` counts the points farther below.
@@ -173,11 +181,8 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   std::vector<FlatPartRole> roles;
   int flat_parts = 0;
   if (bin && options.flat_parts.min_height > 0.0) {
-    PlaneFit floor;
-    floor.normal = bin->X_CB.linear().col(2);
-    floor.offset = -floor.normal.dot(bin->X_CB.translation());
     FlatParts flat = FindFlatParts(
-        &cloud, floor,
+        &cloud, BinFloor(*bin),
         [&](int i) {
           const Eigen::Vector3d p = cloud.points.col(i);
           return (!roi_C || roi_C->Contains(p)) &&
@@ -236,10 +241,7 @@ absl::StatusOr<PlanningScene> PlanningScene::Build(const PointCloud& cloud_C,
   if (bin) {
     // The bin floor is the support plane; the region (above the floor by the wall margin)
     // already holds no floor point.
-    PlaneFit floor;
-    floor.normal = bin->X_CB.linear().col(2);
-    floor.offset = -floor.normal.dot(bin->X_CB.translation());
-    plane = floor;
+    plane = BinFloor(*bin);
   } else if (options.exclude_support_plane) {
     // Fit on a thinned copy (RANSAC is quadratic in density), take inliers from the full region.
     const Eigen::Matrix3Xd coarse = VoxelThin(region, options.support_plane_voxel).points;

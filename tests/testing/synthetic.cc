@@ -141,23 +141,31 @@ PointCloud BoxOnTable(double half_x, double half_y, double top_z, uint64_t seed,
 
 PointCloud FlatBarOnTable() { return BoxOnTable(0.030, 0.010, 0.494, 5); }
 
-PointCloud WasherOnTable(double thickness, double bore_radius, double outer_radius, uint64_t seed) {
-  constexpr double kSpacing = 0.0009;
+PointCloud JitteredHeightField(double half_size, double spacing, double depth_sigma, uint64_t seed,
+                               const std::function<std::optional<double>(double, double)>& z) {
   std::mt19937 rng(static_cast<uint32_t>(seed));
-  std::normal_distribution<double> depth(0.0, 0.0009);
-  std::uniform_real_distribution<double> jitter(-0.2 * kSpacing, 0.2 * kSpacing);
+  std::normal_distribution<double> depth(0.0, depth_sigma);
+  std::uniform_real_distribution<double> jitter(-0.2 * spacing, 0.2 * spacing);
   std::vector<Eigen::Vector3d> p, n;
-  for (double x0 = -0.1 + 0.00031; x0 <= 0.1; x0 += kSpacing) {
-    for (double y0 = -0.1 + 0.00017; y0 <= 0.1; y0 += kSpacing) {
-      const double x = x0 + jitter(rng), y = y0 + jitter(rng), r = std::hypot(x, y);
-      const bool on_washer = r >= bore_radius && r <= outer_radius;
-      p.emplace_back(x, y, 0.5 - (on_washer ? thickness : 0.0) + depth(rng));
+  for (double x0 = -half_size + 0.00031; x0 <= half_size; x0 += spacing) {
+    for (double y0 = -half_size + 0.00017; y0 <= half_size; y0 += spacing) {
+      const double x = x0 + jitter(rng), y = y0 + jitter(rng);
+      const std::optional<double> height = z(x, y);
+      if (!height) continue;
+      p.emplace_back(x, y, *height + depth(rng));
       n.emplace_back(0.0, 0.0, -1.0);
     }
   }
   PointCloud cloud = CloudFrom(p, n);
   cloud.sensor_origin = Eigen::Vector3d::Zero();
   return cloud;
+}
+
+PointCloud WasherOnTable(double thickness, double bore_radius, double outer_radius, uint64_t seed) {
+  return JitteredHeightField(0.1, 0.0009, 0.0009, seed, [&](double x, double y) {
+    const double r = std::hypot(x, y);
+    return 0.5 - (r >= bore_radius && r <= outer_radius ? thickness : 0.0);
+  });
 }
 
 PointCloud TableOnly(double table_z, double spacing) {

@@ -3,6 +3,8 @@
 // Synthetic scenes and grippers for tests: analytic shapes with known optima.
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include <Eigen/Core>
@@ -59,6 +61,13 @@ PointCloud BoxOnTable(double half_x, double half_y, double top_z, uint64_t seed,
 
 /// BoxOnTable of a 60 x 20 x 6 mm flat bar lying along x (its sides hidden).
 PointCloud FlatBarOnTable();
+
+/// Points on a grid of `spacing` over |x|, |y| <= half_size (shifted 0.31 and 0.17 mm off the
+/// lattice, each jittered by up to 0.2 spacing), at height `z(x, y)` (nullopt: no point there)
+/// plus N(0, depth_sigma) depth noise: what a camera at the origin looking down +z sees of a
+/// height field. Normals -z, sensor origin set; every random draw from `seed`.
+PointCloud JitteredHeightField(double half_size, double spacing, double depth_sigma, uint64_t seed,
+                               const std::function<std::optional<double>(double, double)>& z);
 
 /// What a camera at the origin looking down +z sees of a washer lying flat on a table at z = 0.5
 /// (BinOnTable's floor), centred on the z axis: the table (0.2 m square) and, for bore_radius <=

@@ -91,17 +91,36 @@ TEST(FlatPartsTest, FloorNoiseAloneHoldsNoFlatPart) {
   }
 }
 
-// The skirt of points a taller part leaves within the floor margin around its foot is that
-// part's, not a washer: higher points stand beside all of it.
-TEST(FlatPartsTest, ABaseBesideATallerPartIsNoFlatPart) {
-  PointCloud cloud = testing::WasherOnTable(0.003, 0.0, 0.016, 4);
-  for (int i = 0; i < cloud.size(); ++i) {
-    if (Radius(cloud, i) < 0.012) cloud.points(2, i) = 0.5 - 0.02;  // A 20 mm-tall stub.
-  }
+// A part 20 mm tall standing in the bin (its top face seen 20 mm up, within 12 mm of the axis)
+// with a skirt 3 mm up around its foot (12-16 mm out: a flange, or the noise at a depth jump):
+// the skirt lies within the floor margin like a washer, but it is the taller part's. Higher
+// points stand beside all of it, so it is left as it is; without that rule
+// (max_beside_higher = 1) the same skirt is taken for a flat part.
+TEST(FlatPartsTest, ASkirtAroundATallerPartIsNoFlatPart) {
+  PointCloud cloud = testing::JitteredHeightField(0.1, 0.0009, 0.0009, 4, [](double x, double y) {
+    const double r = std::hypot(x, y);
+    return 0.5 - (r < 0.012 ? 0.02 : (r <= 0.016 ? 0.003 : 0.0));
+  });
+  PointCloud unruled = cloud;
+  FlatPartOptions without_foot_rule = On();
+  without_foot_rule.max_beside_higher = 1.0;
+  const PointCloud measured = cloud;
 
   const FlatParts flat = Find(&cloud);
+  const FlatParts taken = Find(&unruled, without_foot_rule);
 
   EXPECT_EQ(flat.parts, 0);
+  EXPECT_EQ(taken.parts, 1);
+  int skirt = 0, left = 0;
+  for (int i = 0; i < cloud.size(); ++i) {
+    const double r = Radius(measured, i);
+    if (r > 0.0125 && r < 0.0155) {
+      ++skirt;
+      left += flat.role[static_cast<size_t>(i)] == FlatPartRole::kOther;
+    }
+  }
+  EXPECT_GE(left, skirt * 9 / 10);  // Neither flattened nor floor: an obstacle, fitted as before.
+  EXPECT_TRUE(cloud.points == measured.points);
 }
 
 TEST(FlatPartsTest, OffByDefault) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -255,27 +256,14 @@ TEST(GraspPlannerTest, BladesInARingAlsoGiveSpunMembersAboutTheApproach) {
 // and the face's pixels within 0.8 mm of the rim dropped over a quarter of it (|angle| < 45°
 // about +x), as they are next to a depth jump.
 PointCloud GearBoreOnTable() {
-  const double step = 0.0008;
-  std::mt19937 rng(5);
-  std::normal_distribution<double> depth(0.0, 0.0003);
-  std::uniform_real_distribution<double> jitter(-0.2 * step, 0.2 * step);
-  std::vector<Eigen::Vector3d> p, n;
-  for (double x0 = -0.04 + 0.00031; x0 <= 0.04; x0 += step) {
-    for (double y0 = -0.04 + 0.00017; y0 <= 0.04; y0 += step) {
-      const double x = x0 + jitter(rng), y = y0 + jitter(rng), r = std::hypot(x, y);
-      if (r < 0.004 || r > 0.014) {
-        p.emplace_back(x, y, 0.5 + depth(rng));
-      } else if (r > 0.0048 || std::abs(std::atan2(y, x)) > 0.25 * M_PI) {
-        p.emplace_back(x, y, 0.49 + depth(rng));
-      } else {
-        continue;
-      }
-      n.emplace_back(0.0, 0.0, -1.0);
-    }
-  }
-  PointCloud cloud = testing::CloudFrom(p, n);
-  cloud.sensor_origin = Eigen::Vector3d::Zero();
-  return cloud;
+  return testing::JitteredHeightField(0.04, 0.0008, 0.0003, 5,
+                                      [](double x, double y) -> std::optional<double> {
+                                        const double r = std::hypot(x, y);
+                                        if (r < 0.004 || r > 0.014) return 0.5;
+                                        if (r > 0.0048 || std::abs(std::atan2(y, x)) > 0.25 * M_PI)
+                                          return 0.49;
+                                        return std::nullopt;
+                                      });
 }
 
 // grippers/small_bore centres its blades on the bore's rim, the edge of the top face the camera
