@@ -83,13 +83,13 @@ class NearestNeighborIndex::Impl {
     return one.empty() ? Neighbor{} : one.front();
   }
 
-  std::vector<Neighbor> WithinRadius(const Eigen::Vector3d& p, double radius) const {
+  std::vector<Neighbor> WithinRadius(const Eigen::Vector3d& p, double radius, bool sorted) const {
     std::vector<Neighbor> out;
     const Eigen::Vector3f q = p.cast<float>();
     if (backend_ == NnBackend::kNanoflann) {
       std::vector<std::pair<uint32_t, float>> matches;
       nanoflann::SearchParams params;
-      params.sorted = true;
+      params.sorted = sorted;
       nano_->radiusSearch(q.data(), static_cast<float>(radius * radius), matches, params);
       out.reserve(matches.size());
       for (const auto& [i, d2] : matches) out.push_back({static_cast<int>(i), d2});
@@ -127,9 +127,9 @@ std::vector<Neighbor> NearestNeighborIndex::KNearest(const Eigen::Vector3d& p, i
   return impl_ ? impl_->KNearest(p, k) : std::vector<Neighbor>{};
 }
 
-std::vector<Neighbor> NearestNeighborIndex::WithinRadius(const Eigen::Vector3d& p,
-                                                         double radius) const {
-  return impl_ ? impl_->WithinRadius(p, radius) : std::vector<Neighbor>{};
+std::vector<Neighbor> NearestNeighborIndex::WithinRadius(const Eigen::Vector3d& p, double radius,
+                                                         bool sorted) const {
+  return impl_ ? impl_->WithinRadius(p, radius, sorted) : std::vector<Neighbor>{};
 }
 
 }  // namespace fitgrasp

@@ -40,8 +40,10 @@ class NearestNeighborIndex {
   /// The `k` closest points to `p`, nearest first (fewer when the index holds fewer).
   std::vector<Neighbor> KNearest(const Eigen::Vector3d& p, int k) const;
 
-  /// All points within `radius` of `p`, nearest first.
-  std::vector<Neighbor> WithinRadius(const Eigen::Vector3d& p, double radius) const;
+  /// All points within `radius` of `p`, nearest first; in no particular order with `sorted`
+  /// false (faster where only the set counts: a median, a mean, a flood fill).
+  std::vector<Neighbor> WithinRadius(const Eigen::Vector3d& p, double radius,
+                                     bool sorted = true) const;
 
   int size() const { return size_; }
   NnBackend backend() const { return backend_; }

@@ -10,6 +10,9 @@ namespace {
 
 // Below the plane by this much still counts as on it (noise), metres.
 constexpr double kBelowTolerance = 0.005;
+// Every neighbourhood here is used as a set (a median, a mean, a count, a flood fill): nanoflann
+// need not sort it.
+constexpr bool kUnsorted = false;
 
 double Median(std::vector<double>* v) {
   const auto mid = v->begin() + static_cast<long>(v->size() / 2);
@@ -51,16 +54,18 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
   const NearestNeighborIndex low_index(q_low);
   const NearestNeighborIndex high_index(projected(high));
 
-  // Each candidate's neighbourhood median.
+  // Each candidate's neighbourhood median against min_height: the median (Median's element
+  // n / 2 of n) reaches it when at most n / 2 of the heights lie below it.
   std::vector<char> up(low.size(), 0);
   std::vector<double> h;
   for (size_t k = 0; k < low.size(); ++k) {
-    h.clear();
-    for (const Neighbor& m :
-         low_index.WithinRadius(q_low.col(static_cast<long>(k)), options.radius)) {
-      h.push_back(height[static_cast<size_t>(low[static_cast<size_t>(m.index)])]);
+    const std::vector<Neighbor> near =
+        low_index.WithinRadius(q_low.col(static_cast<long>(k)), options.radius, kUnsorted);
+    size_t below = 0;
+    for (const Neighbor& m : near) {
+      below += height[static_cast<size_t>(low[static_cast<size_t>(m.index)])] < options.min_height;
     }
-    up[k] = Median(&h) >= options.min_height ? 1 : 0;
+    up[k] = below <= near.size() / 2 ? 1 : 0;
   }
 
   // The floor's depth noise (robust σ of the candidates below min_height).
@@ -96,7 +101,7 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
           high_index.Nearest(q).distance_squared <= options.radius * options.radius) {
         ++beside_high;
       }
-      for (const Neighbor& m : low_index.WithinRadius(q, options.radius)) {
+      for (const Neighbor& m : low_index.WithinRadius(q, options.radius, kUnsorted)) {
         if (up[static_cast<size_t>(m.index)] && part_of[static_cast<size_t>(m.index)] < 0) {
           part_of[static_cast<size_t>(m.index)] = id;
           stack.push_back(m.index);
@@ -121,7 +126,7 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
     // stand no more than a noise σ below that half.
     std::vector<int> near;
     for (int k : members) {
-      for (const Neighbor& m : low_index.WithinRadius(q_low.col(k), options.radius)) {
+      for (const Neighbor& m : low_index.WithinRadius(q_low.col(k), options.radius, kUnsorted)) {
         if (!refined[static_cast<size_t>(m.index)]) {
           refined[static_cast<size_t>(m.index)] = 1;
           part_of[static_cast<size_t>(m.index)] = id;  // Not the seed of another part.
@@ -131,7 +136,8 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
     }
     for (int k : near) {
       h.clear();
-      for (const Neighbor& m : low_index.WithinRadius(q_low.col(k), options.edge_radius)) {
+      for (const Neighbor& m :
+           low_index.WithinRadius(q_low.col(k), options.edge_radius, kUnsorted)) {
         h.push_back(height[static_cast<size_t>(low[static_cast<size_t>(m.index)])]);
       }
       double mean = 0.0;
@@ -150,7 +156,7 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
       if (!up[static_cast<size_t>(k)]) continue;
       int others = 0;
       int drawn = 0;
-      for (const Neighbor& m : low_index.WithinRadius(q_low.col(k), options.radius)) {
+      for (const Neighbor& m : low_index.WithinRadius(q_low.col(k), options.radius, kUnsorted)) {
         if (m.index == k) continue;
         ++others;
         drawn += up[static_cast<size_t>(m.index)];

@@ -145,6 +145,23 @@ TEST_P(NearestNeighborIndexTest, WithinRadiusMatchesBruteForceNearestFirst) {
   }
 }
 
+TEST_P(NearestNeighborIndexTest, UnsortedWithinRadiusFindsTheSameSet) {
+  constexpr double kRadius = 0.015;
+  std::mt19937 rng(5);
+  const Eigen::Matrix3Xd points = RandomCloud(kCloudSize, rng);
+  const NearestNeighborIndex index(points, GetParam());
+  for (const Eigen::Vector3d& p : Queries(points, rng)) {
+    auto indices = [](const std::vector<Neighbor>& found) {
+      std::vector<std::pair<int, double>> v;
+      for (const Neighbor& n : found) v.push_back({n.index, n.distance_squared});
+      std::sort(v.begin(), v.end());
+      return v;
+    };
+    EXPECT_EQ(indices(index.WithinRadius(p, kRadius, /*sorted=*/false)),
+              indices(index.WithinRadius(p, kRadius)));
+  }
+}
+
 TEST_P(NearestNeighborIndexTest, KLargerThanSizeReturnsAllPointsNearestFirst) {
   const Eigen::Matrix3Xd points = (Eigen::Matrix3Xd(3, 3) << 0, 1, 3, 0, 0, 0, 0, 0, 0).finished();
   const NearestNeighborIndex index(points, GetParam());
