@@ -13,7 +13,7 @@ PACKAGES=(
   # (mpi-default-dev: CMakeLists.txt calls find_package(MPI) for PCL's VTK; libqhull-dev:
   # core/evaluation calls find_package(Qhull); do not rely on libpcl-dev pulling them in)
   libeigen3-dev libnanoflann-dev libpcl-dev mpi-default-dev libqhull-dev libfcl-dev liboctomap-dev
-  libopencv-dev
+  libopencv-dev libpng-dev
   libspdlog-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libabsl-dev
   prometheus-cpp-dev
   # tests and benchmarks (python3: bench/single_object_eval.sh and bench/clutter_eval.sh read the

@@ -14,4 +14,4 @@ fitgrasp_add_library(fitgrasp_evaluation
     mesh_surface_query.cc
   PUBLIC_DEPS fitgrasp_sim fitgrasp_gripper fitgrasp_geometry absl::status absl::statusor
   PRIVATE_DEPS fitgrasp_collision fitgrasp_common Qhull::qhull_r nlohmann_json::nlohmann_json
-    absl::strings absl::str_format opencv_core opencv_imgproc opencv_imgcodecs)
+    absl::strings absl::str_format fitgrasp_image opencv_core opencv_imgproc)

@@ -7,8 +7,10 @@
 
 #include "absl/strings/str_cat.h"
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/common/status_macros.h"
+#include "core/image/png_file.h"
 
 namespace fitgrasp {
 namespace {
@@ -99,8 +101,10 @@ absl::Status DrawGraspOverlay(const GroundTruthScene& scene,
   if (!std::filesystem::exists(depth_path, ec)) {
     return absl::NotFoundError(absl::StrCat("depth image not found: '", depth_path, "'"));
   }
+  absl::StatusOr<cv::Mat> read = ReadPng(depth_path);
+  if (!read.ok()) return read.status();
   try {
-    const cv::Mat raw = cv::imread(depth_path, cv::IMREAD_UNCHANGED);
+    const cv::Mat& raw = *read;
     if (raw.empty() || raw.type() != CV_16UC1 || raw.cols != camera.width ||
         raw.rows != camera.height) {
       return absl::InvalidArgumentError(absl::StrCat("depth image '", depth_path,
@@ -141,9 +145,7 @@ absl::Status DrawGraspOverlay(const GroundTruthScene& scene,
         cv::circle(image, at, 2, colour, cv::FILLED);
       }
     }
-    if (!cv::imwrite(png_path, image)) {
-      return absl::InternalError(absl::StrCat("cannot write overlay '", png_path, "'"));
-    }
+    FITGRASP_RETURN_IF_ERROR(WritePng(png_path, image));
   } catch (const cv::Exception& e) {
     return absl::InternalError(
         absl::StrCat("OpenCV failed on overlay '", png_path, "': ", e.what()));

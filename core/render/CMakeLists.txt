@@ -2,4 +2,4 @@
 fitgrasp_add_library(fitgrasp_render
   SOURCES grasp_render.cc label_layout.cc
   PUBLIC_DEPS fitgrasp_planning
-  PRIVATE_DEPS opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPS fitgrasp_image opencv_core opencv_imgproc)

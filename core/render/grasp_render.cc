@@ -7,9 +7,9 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/image/png_file.h"
 #include "core/render/label_layout.h"
 
 namespace fitgrasp {
@@ -189,14 +189,7 @@ absl::Status RenderGrasps(const PointCloud& cloud, const std::vector<const Gripp
     cv::putText(image, options.title, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.5,
                 cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
-  try {
-    if (!cv::imwrite(png_path, image)) {
-      return absl::InternalError(absl::StrCat("cannot write image '", png_path, "'"));
-    }
-  } catch (const cv::Exception& e) {
-    return absl::InternalError(absl::StrCat("cannot write image '", png_path, "': ", e.what()));
-  }
-  return absl::OkStatus();
+  return WritePng(png_path, image);
 }
 
 }  // namespace fitgrasp

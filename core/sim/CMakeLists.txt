@@ -18,4 +18,4 @@ fitgrasp_add_library(fitgrasp_sim
     scene_generator.cc
     scene_writer.cc
   PUBLIC_DEPS fitgrasp_geometry fitgrasp_common
-  PRIVATE_DEPS nlohmann_json::nlohmann_json fcl opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json fcl fitgrasp_image opencv_core opencv_imgproc)

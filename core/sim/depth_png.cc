@@ -5,7 +5,8 @@
 
 #include "absl/strings/str_cat.h"
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+
+#include "core/image/png_file.h"
 
 namespace fitgrasp {
 
@@ -26,14 +27,7 @@ absl::Status SaveDepthPng(const std::string& path, const DepthImage& image, doub
       png.at<uint16_t>(v, u) = units >= 1.0 && units <= 65535.0 ? static_cast<uint16_t>(units) : 0;
     }
   }
-  try {
-    if (!cv::imwrite(path, png)) {
-      return absl::InternalError(absl::StrCat("could not write depth PNG '", path, "'"));
-    }
-  } catch (const cv::Exception& e) {
-    return absl::InternalError(absl::StrCat("could not write depth PNG '", path, "': ", e.what()));
-  }
-  return absl::OkStatus();
+  return WritePng(path, png);
 }
 
 absl::StatusOr<DepthImage> LoadDepthPng(const std::string& path, double depth_scale) {
@@ -44,12 +38,9 @@ absl::StatusOr<DepthImage> LoadDepthPng(const std::string& path, double depth_sc
   if (!std::filesystem::is_regular_file(path, ec)) {
     return absl::NotFoundError(absl::StrCat("depth PNG not found: '", path, "'"));
   }
-  cv::Mat png;
-  try {
-    png = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    return absl::InvalidArgumentError(absl::StrCat("cannot read '", path, "': ", e.what()));
-  }
+  absl::StatusOr<cv::Mat> read = ReadPng(path);
+  if (!read.ok()) return read.status();
+  const cv::Mat& png = *read;
   if (png.empty() || png.type() != CV_16UC1) {
     return absl::InvalidArgumentError(
         absl::StrCat("'", path, "' is not a 16-bit single-channel PNG"));

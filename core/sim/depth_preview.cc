@@ -5,8 +5,9 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "core/image/png_file.h"
 
 namespace fitgrasp {
 
@@ -62,14 +63,7 @@ absl::Status SaveDepthPreview(const std::string& path, const std::vector<DepthIm
   const std::string range = absl::StrFormat("jet: red %.3f m .. blue %.3f m", near, far);
   cv::putText(canvas, range, cv::Point(std::max(0, width - 300), 20), cv::FONT_HERSHEY_SIMPLEX, 0.5,
               cv::Scalar(220, 220, 220), 1, cv::LINE_AA);
-  try {
-    if (!cv::imwrite(path, canvas)) {
-      return absl::InternalError(absl::StrCat("could not write preview '", path, "'"));
-    }
-  } catch (const cv::Exception& e) {
-    return absl::InternalError(absl::StrCat("could not write preview '", path, "': ", e.what()));
-  }
-  return absl::OkStatus();
+  return WritePng(path, canvas);
 }
 
 }  // namespace fitgrasp

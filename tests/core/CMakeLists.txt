@@ -1,4 +1,5 @@
 add_subdirectory(geometry)
+add_subdirectory(image)
 add_subdirectory(gripper)
 add_subdirectory(fitting)
 add_subdirectory(sim)

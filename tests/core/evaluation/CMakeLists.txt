@@ -3,7 +3,7 @@
 add_library(fitgrasp_evaluation_testing STATIC synthetic_scene.cc)
 target_link_libraries(fitgrasp_evaluation_testing
   PUBLIC fitgrasp_evaluation fitgrasp_sim fitgrasp_testing
-  PRIVATE fitgrasp_warnings opencv_core opencv_imgcodecs)
+  PRIVATE fitgrasp_warnings fitgrasp_image opencv_core)
 
 fitgrasp_add_test(evaluation_mesh_surface_query_test SOURCES mesh_surface_query_test.cc
   DEPS fitgrasp_evaluation)
@@ -17,7 +17,7 @@ fitgrasp_add_test(grasp_evaluator_test DEPS fitgrasp_evaluation_testing)
 fitgrasp_add_test(evaluation_summary_test DEPS fitgrasp_evaluation)
 fitgrasp_add_test(evaluation_report_test DEPS fitgrasp_evaluation)
 fitgrasp_add_test(evaluation_overlay_test SOURCES grasp_overlay_test.cc
-  DEPS fitgrasp_evaluation_testing opencv_core opencv_imgcodecs)
+  DEPS fitgrasp_evaluation_testing fitgrasp_image opencv_core)
 fitgrasp_add_test(fitgrasp_eval_cli_test DEPS fitgrasp_evaluation_testing)
 add_dependencies(fitgrasp_eval_cli_test fitgrasp-eval)
 target_compile_definitions(fitgrasp_eval_cli_test PRIVATE

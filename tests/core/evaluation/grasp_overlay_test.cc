@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
+#include "core/image/png_file.h"
 #include "tests/core/evaluation/synthetic_scene.h"
 #include "tests/testing/synthetic.h"
 
@@ -32,7 +32,9 @@ TEST(GraspOverlayTest, DrawsGreenAndRedGraspsOverTheDepthImage) {
   const absl::Status status = DrawGraspOverlay(scene, testing::DefaultGripper(), e, out);
 
   ASSERT_TRUE(status.ok()) << status;
-  const cv::Mat image = cv::imread(out, cv::IMREAD_COLOR);
+  const absl::StatusOr<cv::Mat> read = ReadPng(out, PngPixels::kBgr8);
+  ASSERT_TRUE(read.ok()) << read.status();
+  const cv::Mat& image = *read;
   ASSERT_EQ(image.cols, 640);
   ASSERT_EQ(image.rows, 480);
   // The grasps straddle x = ∓0.05 m at 0.66 m depth: about ±43 px from the centre column.

@@ -6,11 +6,11 @@
 #include "absl/strings/str_format.h"
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "core/common/status_macros.h"
 #include "core/geometry/mesh_io.h"
 #include "core/geometry/mesh_primitives.h"
+#include "core/image/png_file.h"
 #include "core/sim/bin_model.h"
 #include "tests/testing/synthetic.h"
 
@@ -86,7 +86,7 @@ void WriteSyntheticScene(const std::filesystem::path& folder,
   for (const CameraDescription& camera : d.cameras) {
     const cv::Mat depth(camera.height, camera.width, CV_16UC1,
                         cv::Scalar(kCameraHeight / camera.depth_scale));
-    FITGRASP_DEMAND(cv::imwrite((folder / camera.depth_png).string(), depth));
+    Demand(WritePng((folder / camera.depth_png).string(), depth));
   }
   Demand(SaveSceneDescription(d, (folder / "scene.json").string()));
 }

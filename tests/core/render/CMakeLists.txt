@@ -1,2 +1,2 @@
-fitgrasp_add_test(grasp_render_test DEPS fitgrasp_render opencv_imgcodecs)
+fitgrasp_add_test(grasp_render_test DEPS fitgrasp_render fitgrasp_image)
 fitgrasp_add_test(label_layout_test DEPS fitgrasp_render)

@@ -3,8 +3,8 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
-#include <opencv2/imgcodecs.hpp>
 
+#include "core/image/png_file.h"
 #include "tests/testing/synthetic.h"
 
 namespace fitgrasp {
@@ -38,7 +38,9 @@ TEST(GraspRenderTest, DrawsTheBestGraspInGreenWhereItProjects) {
 
   ASSERT_TRUE(RenderGrasps(cloud, testing::DefaultGripper(), {g}, view, path).ok());
 
-  const cv::Mat image = cv::imread(path);
+  const absl::StatusOr<cv::Mat> read = ReadPng(path, PngPixels::kBgr8);
+  ASSERT_TRUE(read.ok()) << read.status();
+  const cv::Mat& image = *read;
   ASSERT_EQ(image.cols, view.width);
   int green = 0;
   for (int y = 0; y < image.rows; ++y) {
