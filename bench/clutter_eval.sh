@@ -4,7 +4,7 @@
 #   bench/clutter_eval.sh [BUILD_DIR] [OUT_DIR] [-- extra fitgrasp plan options]
 # Environment: CLUTTER=light|heavy (light), OBJECTS=N (4 for light, the simulator's 20-26 for
 # heavy), SEEDS="1 2 3 4 5", GRIPPER=PATH (grippers/default; PATH,PATH,... plans with those
-# grippers as one tool set), TOOLSET=1 (all eight shipped grippers as one tool set: each plans the
+# grippers as one tool set), TOOLSET=1 (all ten shipped grippers as one tool set: each plans the
 # bin, one ranked list; fitgrasp-eval judges each grasp with the gripper its line names).
 # Prints one line per scene (grasps planned, passing the ground-truth evaluation, whether the
 # top-ranked grasp passes) and the totals.

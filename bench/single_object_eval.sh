@@ -6,7 +6,7 @@
 # grasps, share of grasps that pass; then in how many parts the top-ranked grasp passes.
 # Each part is planned and evaluated with the shipped gripper made for it (the library's
 # "gripper", one of grippers/*); GRIPPER=PATH uses one gripper for all, and TOOLSET=1 plans
-# every part with all eight shipped grippers as one tool set (`--gripper a,b,...`: each plans, one
+# every part with all ten shipped grippers as one tool set (`--gripper a,b,...`: each plans, one
 # ranked list; fitgrasp-eval judges each grasp with the gripper its line names). Each part is dropped
 # into the bin by the simulator with seed SCENE_SEED (default 11, the scenes every figure in
 # docs/planner.md was measured on); another SCENE_SEED places the parts differently, to see how
