@@ -449,7 +449,7 @@ std::vector<Entry> BuildCatalogue() {
                                           "round_spacer_d20_l25", "o_ring_28x6"};
   // The spur gear's 8 mm bore takes the same blades at 2/3 the size, centred on the rim the
   // cameras see (its teeth shed plane pads: grippers/small_bore/gripper.yaml). Scene seeds 11
-  // and 13, plan seeds 1-3: 59 grasps, all passing; no other shipped gripper gave it 10.
+  // and 13-15, plan seeds 1-3: 120 grasps, all passing; no other shipped gripper gave it 10.
   const std::set<std::string> small_bore_ids = {"spur_gear_z12_m2"};
   // Washers lying flat (2-3 mm, lower than the floor margin) take blades 2 mm tall, with the
   // washers told apart from the floor by their neighbourhoods' height (grippers/washer).

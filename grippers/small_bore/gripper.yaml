@@ -40,6 +40,9 @@ collision:
   contact_allowance: 0.001
 planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
   side_completion: 1        # the bore's hidden wall below its rim is what the blades touch (as grippers/bore)
+  side_completion_look_ahead: 2  # 4 cells (8 mm) reach across the 8 mm bore to its far rim, seen at the
+                            # same height: no wall (spur gear lying flat, scene seeds 11 and 13-15, plan
+                            # seeds 1-3: 82 grasps, 7 of 12 plans short of 10 -> 120, all passing)
   seed_centre_steps: 3      # start the closed blades in the middle of a ring
   isf_levels: 3
   free_rotation_spin_step: 0.2793  # a bore lets the blades turn about the approach: 16° members

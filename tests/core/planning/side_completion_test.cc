@@ -1,8 +1,11 @@
 #include "core/planning/side_completion.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -226,6 +229,45 @@ TEST(SideCompletionTest, HexPrismWallsFollowItsSixSides) {
   ASSERT_GT(away_from_corners, 100);
   EXPECT_GT(aligned, 0.9 * away_from_corners);
   EXPECT_GT(on_plane, 0.9 * away_from_corners);
+}
+
+// A gear's top face lying flat (10 mm tall) around an 8 mm bore the cameras do not see into:
+// beyond its edge lies nothing for 8 mm, then the far rim at the same height. The wall goes
+// down to the highest level seen within the look-ahead: 4 cells of 2 mm reach the far rim and
+// leave the bore without a wall, 2 cells end in the bore (grippers/small_bore looks 2 ahead).
+// (Jitter seeds 1-8: 66-132 wall points in 8-11 of 12 sectors looking 2 ahead, 0-30 in 0-3
+// looking 4 ahead.)
+TEST(SideCompletionTest, ASmallBoreGetsAWallOnlyWithALookAheadShorterThanItsDiameter) {
+  const PointCloud cloud = testing::JitteredHeightField(
+      0.03, 0.0009, 0.0, 3, [](double x, double y) -> std::optional<double> {
+        const double r = std::hypot(x, y);
+        if (r < 0.004) return std::nullopt;
+        return r < 0.014 ? 0.49 : 0.5;
+      });
+  // Wall points in the bore, and in how many of its twelve 30° sectors.
+  auto in_bore = [&](int look_ahead) {
+    SideCompletionOptions options = kOn;
+    options.look_ahead_cells = look_ahead;
+    const PointCloud walls = CompleteOccludedSides(cloud, Floor(), options);
+    int points = 0;
+    std::array<bool, 12> sector = {};
+    for (int i = 0; i < walls.size(); ++i) {
+      const Eigen::Vector3d p = walls.points.col(i);
+      if (std::hypot(p.x(), p.y()) > 0.0045) continue;
+      ++points;
+      const double a = std::atan2(p.y(), p.x()) + std::numbers::pi;
+      sector[static_cast<size_t>(std::min(11.0, a / (std::numbers::pi / 6.0)))] = true;
+    }
+    return std::pair<int, int>(points,
+                               static_cast<int>(std::count(sector.begin(), sector.end(), true)));
+  };
+  const auto [near_points, near_sectors] = in_bore(2);
+  const auto [far_points, far_sectors] = in_bore(4);
+  EXPECT_GE(near_sectors, 8);
+  EXPECT_GE(near_points, 2 * far_points + 20);
+  EXPECT_LE(far_sectors, 3);
+  std::printf("bore walls: look-ahead 2: %d points in %d of 12 sectors; 4: %d in %d\n", near_points,
+              near_sectors, far_points, far_sectors);
 }
 
 TEST(SideCompletionTest, RoundShaftGetsNoPointInsideIt) {
