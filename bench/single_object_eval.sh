@@ -12,7 +12,8 @@
 # docs/planner.md was measured on); another SCENE_SEED places the parts differently, to see how
 # far the figures hold beyond those placements. One seed drops every part at about the same
 # spot: 11 near the middle (part centres 73-99 mm from the nearest inner wall), 12 beside the
-# long -y wall (15-64 mm), 13 toward the (-x, -y) corner (35-72 mm); the rest poses differ too
+# long -y wall (15-64 mm), 13 toward the (-x, -y) corner (35-72 mm), 14 and 15 near the middle
+# again (68-88 and 40-81 mm; first measured 2026-12-24); the rest poses differ too
 # (on seed 12 the bearing ring, gears, V-pulley, pipe coupling and round spacer stand on their
 # rims). The wall_mm column is that distance. A scene folder whose scene.json names another
 # seed is made anew.
