@@ -5,6 +5,7 @@
 #include <bit>
 #include <cerrno>
 #include <csetjmp>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -15,8 +16,10 @@
 namespace fitgrasp {
 namespace {
 
-// The largest width or height read: a damaged or hostile header cannot ask for gigabytes.
+// The largest width or height read (libpng's user limit).
 constexpr png_uint_32 kMaxSide = 32768;
+// The most pixel memory a read may ask for (a 32768 x 32768 16-bit BGRA header would be 8 GiB).
+constexpr size_t kMaxBytes = size_t{1} << 30;
 // zlib level: the fastest, as OpenCV's PNG writer defaults to (depth PNGs compress well anyway).
 constexpr int kCompressionLevel = 1;
 
@@ -91,8 +94,13 @@ bool ReadRows(FILE* file, PngPixels pixels, cv::Mat* out, PngError* error) {
     if ((color_type & PNG_COLOR_MASK_ALPHA) != 0) png_set_strip_alpha(png);
     if ((color_type & PNG_COLOR_MASK_COLOR) == 0) png_set_gray_to_rgb(png);
   } else {
-    if (png_get_valid(png, info, PNG_INFO_tRNS) != 0) png_set_tRNS_to_alpha(png);
-    if (color_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);  // BGRA, not 2-channel.
+    const bool transparency = png_get_valid(png, info, PNG_INFO_tRNS) != 0;
+    if (transparency) png_set_tRNS_to_alpha(png);
+    // Gray with alpha becomes BGRA: OpenCV has no use for two channels.
+    if ((color_type & PNG_COLOR_MASK_COLOR) == 0 &&
+        ((color_type & PNG_COLOR_MASK_ALPHA) != 0 || transparency)) {
+      png_set_gray_to_rgb(png);
+    }
     if (bit_depth == 16 && std::endian::native == std::endian::little) png_set_swap(png);
   }
   png_set_bgr(png);
@@ -100,6 +108,10 @@ bool ReadRows(FILE* file, PngPixels pixels, cv::Mat* out, PngError* error) {
   png_read_update_info(png, info);
   const int channels = png_get_channels(png, info);
   const int depth = png_get_bit_depth(png, info) == 16 ? CV_16U : CV_8U;
+  if (static_cast<size_t>(png_get_rowbytes(png, info)) * png_get_image_height(png, info) >
+      kMaxBytes) {
+    png_error(png, "image larger than 1 GiB");
+  }
   out->create(static_cast<int>(png_get_image_height(png, info)),
               static_cast<int>(png_get_image_width(png, info)), CV_MAKETYPE(depth, channels));
   for (int pass = 0; pass < passes; ++pass) {
@@ -136,7 +148,7 @@ absl::Status WritePng(const std::string& path, const cv::Mat& image) {
           ", ", image.channels(), " channels); PNGs hold 8-bit gray, BGR or BGRA or 16-bit gray"));
   }
   errno = 0;
-  const File file(std::fopen(path.c_str(), "wb"));
+  File file(std::fopen(path.c_str(), "wb"));
   if (file == nullptr) {
     return absl::InternalError(
         absl::StrCat("could not write PNG '", path, "': ", std::strerror(errno)));
@@ -145,7 +157,7 @@ absl::Status WritePng(const std::string& path, const cv::Mat& image) {
   if (!WriteRows(file.get(), image, bit_depth, color_type, &error)) {
     return absl::InternalError(absl::StrCat("could not write PNG '", path, "': ", error.message));
   }
-  if (std::fflush(file.get()) != 0) {
+  if (std::fclose(file.release()) != 0) {
     return absl::InternalError(
         absl::StrCat("could not write PNG '", path, "': ", std::strerror(errno)));
   }

@@ -1,1 +1,1 @@
-fitgrasp_add_test(png_file_test DEPS fitgrasp_image)
+fitgrasp_add_test(png_file_test DEPS fitgrasp_image PNG::PNG)

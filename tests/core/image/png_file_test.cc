@@ -1,9 +1,13 @@
 #include "core/image/png_file.h"
 
+#include <png.h>
+
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
@@ -107,6 +111,28 @@ TEST(PngFileTest, BadInputsAreClearErrors) {
   const absl::StatusOr<cv::Mat> truncated = ReadPng(cut);
   EXPECT_EQ(truncated.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_NE(truncated.status().message().find("cut.png"), std::string::npos);
+
+  // A header asking for 20000 x 20000 16-bit RGBA (3.2 GB), one row given: refused unread.
+  const std::string huge = TempPath("huge.png");
+  {
+    FILE* f = std::fopen(huge.c_str(), "wb");
+    ASSERT_NE(f, nullptr);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png_create_info_struct(png);
+    png_init_io(png, f);
+    png_set_IHDR(png, info, 20000, 20000, 16, PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, 0);  // Stored: the first row flushes an IDAT chunk.
+    png_write_info(png, info);
+    const std::vector<png_byte> row(20000 * 8, 0);
+    png_write_row(png, row.data());
+    png_destroy_write_struct(&png, &info);
+    std::fclose(f);
+  }
+  const absl::StatusOr<cv::Mat> too_big = ReadPng(huge);
+  EXPECT_EQ(too_big.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(too_big.status().message().find("larger than 1 GiB"), std::string::npos)
+      << too_big.status();
 
   const absl::Status floats = WritePng(TempPath("f.png"), cv::Mat(2, 2, CV_32FC1));
   EXPECT_EQ(floats.code(), absl::StatusCode::kInvalidArgument);
