@@ -97,11 +97,7 @@ absl::Status DrawGraspOverlay(const GroundTruthScene& scene,
   }
   const std::string depth_path =
       (std::filesystem::path(scene.folder()) / camera.depth_png).string();
-  std::error_code ec;
-  if (!std::filesystem::exists(depth_path, ec)) {
-    return absl::NotFoundError(absl::StrCat("depth image not found: '", depth_path, "'"));
-  }
-  absl::StatusOr<cv::Mat> read = ReadPng(depth_path);
+  absl::StatusOr<cv::Mat> read = ReadPng(depth_path);  // kNotFound naming it when missing.
   if (!read.ok()) return read.status();
   try {
     const cv::Mat& raw = *read;

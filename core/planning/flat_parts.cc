@@ -57,7 +57,6 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
   // Each candidate's neighbourhood median against min_height: the median (Median's element
   // n / 2 of n) reaches it when at most n / 2 of the heights lie below it.
   std::vector<char> up(low.size(), 0);
-  std::vector<double> h;
   for (size_t k = 0; k < low.size(); ++k) {
     const std::vector<Neighbor> near =
         low_index.WithinRadius(q_low.col(static_cast<long>(k)), options.radius, kUnsorted);
@@ -69,7 +68,7 @@ FlatParts FindFlatParts(PointCloud* cloud, const PlaneFit& plane,
   }
 
   // The floor's depth noise (robust σ of the candidates below min_height).
-  h.clear();
+  std::vector<double> h;
   for (size_t k = 0; k < low.size(); ++k) {
     if (!up[k]) h.push_back(height[static_cast<size_t>(low[k])]);
   }

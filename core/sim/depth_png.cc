@@ -1,7 +1,6 @@
 #include "core/sim/depth_png.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "absl/strings/str_cat.h"
 #include <opencv2/core.hpp>
@@ -34,11 +33,7 @@ absl::StatusOr<DepthImage> LoadDepthPng(const std::string& path, double depth_sc
   if (!(depth_scale > 0.0)) {
     return absl::InvalidArgumentError(absl::StrCat("depth_scale = ", depth_scale, "; must be > 0"));
   }
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    return absl::NotFoundError(absl::StrCat("depth PNG not found: '", path, "'"));
-  }
-  absl::StatusOr<cv::Mat> read = ReadPng(path);
+  absl::StatusOr<cv::Mat> read = ReadPng(path);  // kNotFound naming it when missing.
   if (!read.ok()) return read.status();
   const cv::Mat& png = *read;
   if (png.empty() || png.type() != CV_16UC1) {
