@@ -309,8 +309,9 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
       return run;
     }
   }
-  if ((o.free_rotation_spin_step > 0.0 || o.free_translation_slide_step > 0.0) && fit.ok() &&
-      fit->ok()) {
+  if ((o.free_rotation_spin_step > 0.0 || o.free_translation_slide_step > 0.0 ||
+       o.collision_tilt_step > 0.0) &&
+      fit.ok() && fit->ok()) {
     run.checked = *fit;
   }
   run.aligned = Check(gripper, collision, scene, o, seed, std::move(fit));
@@ -329,6 +330,30 @@ bool WorthFamily(const SeedRun& run, bool new_grasp) {
   return !run.aligned.grasp.collision_free || !run.aligned.grasp.reachable;
 }
 
+// A fit turned about its own jaw axis (y_G) through its grasp point by ±step, ±2·step, ... up
+// to collision_tilt_max, each re-scored where it then stands (Plan turns the step off for
+// fingertips other than flat pads).
+struct TurnedFit {
+  IsfResult fit;
+  double tilt = 0.0;
+};
+std::vector<TurnedFit> CollisionTilts(const GripperModel& gripper, const PlanningScene& scene,
+                                      const PlannerOptions& o, const IsfResult& fit) {
+  std::vector<TurnedFit> turned;
+  if (!(o.collision_tilt_step > 0.0)) return turned;
+  for (double t = o.collision_tilt_step; t <= o.collision_tilt_max + 1e-9;
+       t += o.collision_tilt_step) {
+    for (const double tilt : {t, -t}) {
+      Eigen::Isometry3d X_CG = fit.X_CG;
+      X_CG.linear() =
+          fit.X_CG.linear() * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      IsfResult moved = RescoreMovedFit(gripper, scene.pyramid(), fit, X_CG, fit.width, o.isf);
+      if (moved.ok()) turned.push_back({std::move(moved), tilt});
+    }
+  }
+  return turned;
+}
+
 // The family members of a seed's fit, each checked:
 // - tilted: ISF's fit turned about its free rotation (not along the approach) by ±step,
 //   ±2·step, ... up to max_tilt from the aligned orientation;
@@ -336,6 +361,8 @@ bool WorthFamily(const SeedRun& run, bool new_grasp) {
 //   2·step, ... over a half turn, kept where Check passes it. No stiffness test: on a ring held
 //   from inside, the estimated normals of a 16 mm bore made the spin look as stiff as a tilt
 //   (ratio 0.41 against 0.15);
+// - turned off an obstacle: a flat-pad fit whose gripper collided, turned about its own jaw
+//   axis through its grasp point by ±collision_tilt_step, ±2·step, ... (CollisionTilts);
 // - slid: the checked fit moved along its free translations (below), and with
 //   tilt_slid_members each slid copy that passes tilted as the fit is, about the same free axis
 //   moved with it.
@@ -386,6 +413,16 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
     FreeRotationOptions any_error = o.free_rotation;
     any_error.max_error_growth = std::numeric_limits<double>::infinity();
     check(*run.checked, approach, spins, any_error);
+  }
+  // A fit that collided (with the scene or the bin model) is turned off the obstacle. Only
+  // after palm or wrist hits would cost less (beside a wall, where every fit collides, plans
+  // took 3-15 % longer instead of 20-45 %) but lost the flat bar's 10 grasps on scene seed 15.
+  if (run.checked && !run.aligned.accepted && !run.aligned.grasp.collision_free) {
+    for (TurnedFit& turned : CollisionTilts(gripper, scene, o, *run.checked)) {
+      const double tilt = turned.tilt;
+      members.push_back(Check(gripper, collision, scene, o, seed, std::move(turned.fit)));
+      members.back().grasp.family_tilt = tilt;
+    }
   }
   // Slides only for a fit that was itself a new grasp: slid copies of a fit that collided gave
   // 15 passing of 33 on the default gripper's parts (plan seeds 1-3), of accepted fits 142 of 154.
@@ -512,6 +549,13 @@ absl::Status Validate(const PlannerOptions& o) {
         "got ",
         o.free_rotation_spin_step, " and ", o.free_rotation_spin_axis_angle));
   }
+  if (!(o.collision_tilt_step >= 0.0) || !(o.collision_tilt_max >= 0.0) ||
+      !(o.collision_tilt_max <= 0.5 * std::numbers::pi)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("collision_tilt_step must be >= 0 and collision_tilt_max in [0, pi/2] rad, "
+                     "got ",
+                     o.collision_tilt_step, " and ", o.collision_tilt_max));
+  }
   if (!(o.time_budget_s > 0.0)) {
     return absl::InvalidArgumentError(
         absl::StrCat("time_budget_s must be > 0, got ", o.time_budget_s));
@@ -545,8 +589,10 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   FITGRASP_RETURN_IF_ERROR(Validate(request.options));
   PlannerOptions o = request.options;
   // A tool set's settings reach every gripper in it: fingertips that are not flat pads keep
-  // their fits as ISF left them.
-  o.align_pads = o.align_pads && HasFlatPads(gripper);
+  // their fits as ISF left them and are not turned off obstacles about their jaw axis.
+  const bool flat_pads = HasFlatPads(gripper);
+  o.align_pads = o.align_pads && flat_pads;
+  if (!flat_pads) o.collision_tilt_step = 0.0;
   Clock::time_point deadline = control.start + std::chrono::duration_cast<Clock::duration>(
                                                    std::chrono::duration<double>(o.time_budget_s));
   if (control.deadline) deadline = std::min(deadline, *control.deadline);

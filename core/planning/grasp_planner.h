@@ -103,6 +103,18 @@ struct PlannerOptions {
   /// >= 10 grasps and passed 185 / 207 (off: 186 / 207) at up to twice the planning time;
   /// grippers/bore turns it on.
   double free_rotation_spin_step = 0.0;
+  /// Past the paper: a flat-pad fit whose gripper collides is also checked turned about its own
+  /// jaw axis (the pads' normal), through its grasp point, by ±step, ±2·step, ... up to
+  /// collision_tilt_max, rad (step 0 = off). The pads stay on their faces' planes; the palm
+  /// and wrist lean away: an upright 50 x 70 mm palm meets a bin wall over any grasp point
+  /// closer to it than 25 mm, and turned 20° its lower edge on the wall's side comes within 8 mm
+  /// of the grasp point. Groove and blade fingertips are left out: turned about the jaw axis, a
+  /// groove leaves its shaft's axis and sinks in (1.0-1.9 mm into the clevis pin and bolts beside a
+  /// wall), and blades stay within their 5° reach cone. Simulated single parts, ten-gripper tool
+  /// set: scene seeds 12 / 14 / 15 / 16, 23 / 34 / 33 / 11 parts with >= 10 grasps -> 24 / 35 /
+  /// 34 / 12 (docs/planner.md, thirty-first entry).
+  double collision_tilt_step = 0.17453292519943295;  ///< 10°.
+  double collision_tilt_max = 0.5235987755982988;    ///< 30°.
   /// With spins on, a fit whose free axis lies within this of its own approach gets no tilted
   /// members (turning about that axis would only spin it).
   double free_rotation_spin_axis_angle = 0.5235987755982988;  ///< 30°.

@@ -94,6 +94,11 @@ const std::vector<Entry>& Entries() {
                     "largest tilt of a free-rotation family member, rad"),
       FITGRASP_REAL("free_rotation_spin_step", free_rotation_spin_step, 0.0, 3.1416,
                     "spin between members of a free rotation about the approach, rad (0 = off)"),
+      FITGRASP_REAL("collision_tilt_step", collision_tilt_step, 0.0, 1.5708,
+                    "turn between flat-pad members of a colliding fit about its jaw axis, rad "
+                    "(0 = off)"),
+      FITGRASP_REAL("collision_tilt_max", collision_tilt_max, 0.0, 1.5708,
+                    "largest turn of a colliding flat-pad fit about its jaw axis, rad"),
       FITGRASP_REAL("free_rotation_spin_axis_angle", free_rotation_spin_axis_angle, 0.0, 1.5708,
                     "free axis within this of the approach counts as a spin, rad"),
       FITGRASP_REAL("free_translation_slide_step", free_translation_slide_step, 0.0, 0.1,

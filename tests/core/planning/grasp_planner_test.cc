@@ -608,6 +608,45 @@ TEST(GraspPlannerTest, SlidMembersAreTiltedToo) {
   EXPECT_GT(with.grasps.size(), plain.grasps.size());
 }
 
+// A 20 mm cube 15 mm from a bin wall: upright, the flat pads' 50 x 70 mm palm meets the wall
+// whichever way the jaw turns (a finger does not fit in the 5 mm between cube and wall, and
+// with the jaw along the wall the palm reaches 25 mm across it). Turned about the jaw axis, the
+// pads' normal, the palm leans away from the wall, and those members are grasps. (On the
+// simulated bins most pad fits are too stiff for a free rotation: scene seeds 12-17 in
+// docs/planner.md.)
+TEST(GraspPlannerTest, FlatPadsBesideAWallLeanTheirPalmAwayFromIt) {
+  const GripperModel gripper = *LoadGripper(testing::SourcePath("grippers/flat_pad"));
+  const GripperCollisionVolume volume = *GripperCollisionVolume::Create(gripper);
+  PlanRequest leaning =
+      ShippedRequest(gripper, testing::BoxOnTable(0.010, 0.010, 0.480, 7), 3, 5, 80);
+  BinModel bin = testing::BinOnTable();
+  bin.X_CB.translation().x() = 0.5 * bin.inner_size.x() - 0.015;  // Inner wall at x = -15 mm.
+  leaning.bin = bin;
+  ASSERT_GT(leaning.options.collision_tilt_step, 0.0);  // On by default.
+  // Where a pad's fit leaves it free to turn in its own plane, its free-rotation family tilts it
+  // as well (here 20° and 40° members pass either way); without that family only the turns
+  // off the obstacle are left.
+  leaning.options.free_rotation_tilt_step = 0.0;
+  PlanRequest upright = leaning;
+  upright.options.collision_tilt_step = 0.0;
+  const GraspPlanner planner;
+
+  const absl::StatusOr<PlanResult> stood = planner.Plan(gripper, volume, upright);
+  const absl::StatusOr<PlanResult> leant = planner.Plan(gripper, volume, leaning);
+
+  ASSERT_TRUE(stood.ok()) << stood.status();
+  ASSERT_TRUE(leant.ok()) << leant.status();
+  EXPECT_TRUE(stood->grasps.empty());
+  ASSERT_FALSE(leant->grasps.empty()) << leant->no_grasp_reason;
+  for (const GraspCandidate& g : leant->grasps) {
+    EXPECT_TRUE(g.collision_free);
+    EXPECT_GE(std::abs(g.family_tilt), leaning.options.collision_tilt_step - 1e-9);
+    // The palm (along -z_G from the grasp) leans toward +x, off the wall at -x.
+    EXPECT_LT(g.X_CG.linear()(0, 2), -0.1);
+    EXPECT_NEAR(g.width, 0.020, 0.002);
+  }
+}
+
 TEST(GraspPlannerTest, WithoutABinGraspsApproachIntoTheTablePlane) {
   const Eigen::Isometry3d X_CW = testing::Pose({0.0, 0.03, 0.02}, {0.4363323129985824, 0, 0});
   PlanRequest request = ShaftRequest();
@@ -941,6 +980,26 @@ TEST(GraspPlannerTest, PadAlignmentLeavesCurvedFingertipsAndRefusesBadTurns) {
   EXPECT_THAT(
       std::string(turn.status().message()),
       ::testing::AllOf(::testing::HasSubstr("align_pads_max_turn"), ::testing::HasSubstr("2")));
+}
+
+TEST(GraspPlannerTest, BadCollisionTiltsAreErrorsNamingTheValue) {
+  const GraspPlanner planner;
+  PlanRequest negative_step = ShaftRequest();
+  negative_step.options.collision_tilt_step = -0.1;
+  PlanRequest past_square = ShaftRequest();
+  past_square.options.collision_tilt_max = 2.0;
+
+  const auto step = planner.Plan(DefaultGripper(), DefaultVolume(), negative_step);
+  const auto max = planner.Plan(DefaultGripper(), DefaultVolume(), past_square);
+
+  EXPECT_EQ(step.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(
+      std::string(step.status().message()),
+      ::testing::AllOf(::testing::HasSubstr("collision_tilt_step"), ::testing::HasSubstr("-0.1")));
+  EXPECT_EQ(max.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(
+      std::string(max.status().message()),
+      ::testing::AllOf(::testing::HasSubstr("collision_tilt_max"), ::testing::HasSubstr("2")));
 }
 
 TEST(GraspPlannerTest, BadSlideOptionsAreErrorsNamingTheValue) {
