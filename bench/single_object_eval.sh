@@ -13,8 +13,8 @@
 # far the figures hold beyond those placements. One seed drops every part at about the same
 # spot: 11 near the middle (part centres 73-99 mm from the nearest inner wall), 12 beside the
 # long -y wall (15-64 mm), 13 toward the (-x, -y) corner (35-72 mm), 14 and 15 near the middle
-# again (68-88 and 40-81 mm; first measured 2026-12-24), 16 beside the +x wall (14-55 mm)
-# and 17 near the middle (71-93 mm; both first measured on the second 2026-12-24 run); the rest poses differ too
+# again (68-88 and 40-81 mm), 16 beside the +x wall (14-55 mm) and 17 near the middle
+# again (71-93 mm; 14-17 first measured 2026-12-24); the rest poses differ too
 # (on seed 12 the bearing ring, gears, V-pulley, pipe coupling and round spacer stand on their
 # rims). The wall_mm column is that distance. A scene folder whose scene.json names another
 # seed is made anew.

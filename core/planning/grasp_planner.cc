@@ -332,14 +332,12 @@ bool WorthFamily(const SeedRun& run, bool new_grasp) {
 
 // A fit turned about its own jaw axis (y_G) through its grasp point by ±step, ±2·step, ... up
 // to collision_tilt_max, each re-scored where it then stands (Plan turns the step off for
-// fingertips other than flat pads).
-struct TurnedFit {
-  IsfResult fit;
-  double tilt = 0.0;
-};
-std::vector<TurnedFit> CollisionTilts(const GripperModel& gripper, const PlanningScene& scene,
-                                      const PlannerOptions& o, const IsfResult& fit) {
-  std::vector<TurnedFit> turned;
+// fingertips other than flat pads). Not TurnAboutFreeRotation: that first turns the fit toward
+// the approach axis and polishes it there.
+std::vector<FreeRotationMember> CollisionTilts(const GripperModel& gripper,
+                                               const PlanningScene& scene, const PlannerOptions& o,
+                                               const IsfResult& fit) {
+  std::vector<FreeRotationMember> turned;
   if (!(o.collision_tilt_step > 0.0)) return turned;
   for (double t = o.collision_tilt_step; t <= o.collision_tilt_max + 1e-9;
        t += o.collision_tilt_step) {
@@ -348,7 +346,7 @@ std::vector<TurnedFit> CollisionTilts(const GripperModel& gripper, const Plannin
       X_CG.linear() =
           fit.X_CG.linear() * Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
       IsfResult moved = RescoreMovedFit(gripper, scene.pyramid(), fit, X_CG, fit.width, o.isf);
-      if (moved.ok()) turned.push_back({std::move(moved), tilt});
+      if (moved.ok()) turned.push_back({.tilt = tilt, .fit = std::move(moved)});
     }
   }
   return turned;
@@ -418,10 +416,9 @@ std::vector<SeedEvaluation> FamilyMembers(const GripperModel& gripper,
   // after palm or wrist hits would cost less (beside a wall, where every fit collides, plans
   // took 3-15 % longer instead of 20-45 %) but lost the flat bar's 10 grasps on scene seed 15.
   if (run.checked && !run.aligned.accepted && !run.aligned.grasp.collision_free) {
-    for (TurnedFit& turned : CollisionTilts(gripper, scene, o, *run.checked)) {
-      const double tilt = turned.tilt;
+    for (FreeRotationMember& turned : CollisionTilts(gripper, scene, o, *run.checked)) {
       members.push_back(Check(gripper, collision, scene, o, seed, std::move(turned.fit)));
-      members.back().grasp.family_tilt = tilt;
+      members.back().grasp.family_tilt = turned.tilt;
     }
   }
   // Slides only for a fit that was itself a new grasp: slid copies of a fit that collided gave
