@@ -16,8 +16,8 @@ PACKAGES=(
   libopencv-dev libpng-dev
   libspdlog-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libabsl-dev
   prometheus-cpp-dev
-  # tests and benchmarks (python3: bench/single_object_eval.sh and bench/clutter_eval.sh read the
-  # tools' JSON lines with it)
+  # tests and benchmarks (python3: bench/single_object_eval.sh, bench/drop_grid.sh and
+  # bench/clutter_eval.sh read the tools' JSON lines with it)
   libgtest-dev libgmock-dev googletest libbenchmark-dev python3
 )
 
