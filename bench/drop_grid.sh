@@ -36,26 +36,28 @@ for s in $scene_seeds; do
     log="$out/s${s}_p${p}.txt"
     SCENE_SEED="$s" bash "$root/bench/single_object_eval.sh" "$build" "$out/s$s" -- \
       --seed "$p" ${extra[@]+"${extra[@]}"} > "$log"
-    python3 - "$log" "$s" "$p" >> "$summary" <<'EOF'
+    # One row of runs.tsv, and the run's line on stdout.
+    python3 - "$log" "$s" "$p" "$summary" <<'EOF'
 import re, sys
-text = open(sys.argv[1]).read()
-parts = re.search(r"collision-free grasps: (\d+) / (\d+)", text)
-grasps = re.search(r"passing fitgrasp-eval: (\d+) / (\d+)", text)
-top = re.search(r"top-ranked grasp passes: (\d+) of (\d+)", text)
-if not (parts and grasps and top):
-    sys.exit("drop_grid: no totals in " + sys.argv[1])
-print("\t".join([sys.argv[2], sys.argv[3], *parts.groups(), *grasps.groups(), *top.groups()]))
-EOF
-    tail -n 1 "$summary" | python3 -c '
-import sys
-s, p, ok, n, passed, planned, top, wg = map(int, sys.stdin.read().split())
+log, s, p, summary = sys.argv[1:]
+text = open(log).read()
+totals = [re.search(pattern, text) for pattern in (r"collision-free grasps: (\d+) / (\d+)",
+                                                   r"passing fitgrasp-eval: (\d+) / (\d+)",
+                                                   r"top-ranked grasp passes: (\d+) of (\d+)")]
+if not all(totals):
+    sys.exit("drop_grid: no totals in " + log)
+ok, n, passed, planned, top, wg = (int(v) for m in totals for v in m.groups())
+with open(summary, "a") as f:
+    print("\t".join(map(str, [s, p, ok, n, passed, planned, top, wg])), file=f)
 share = passed / planned if planned else 0.0
 target = "holds" if ok >= 0.9 * n and share >= 0.9 else "no"
-print(f"{s:<6d} {p:<5d} {ok:4d} / {n:<2d} {passed:4d} / {planned:<4d} {100 * share:6.1f} % {top:3d} / {wg:<3d} {target}")'
+print(f"{int(s):<6d} {int(p):<5d} {ok:4d} / {n:<2d} {passed:4d} / {planned:<4d} {100 * share:6.1f} % "
+      f"{top:3d} / {wg:<3d} {target}")
+EOF
   done
 done
 python3 - "$summary" "$out" <<'EOF'
-import collections, glob, os, sys
+import collections, os, sys
 rows = [list(map(int, line.split("\t"))) for line in open(sys.argv[1]).read().splitlines()[1:]]
 groups = collections.OrderedDict()
 for r in rows:
