@@ -47,3 +47,7 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   seed_cone_half_angle: 0         # start upright: the blades' tilt in a bore is barely constrained
   reach_cone_half_angle: 0.087    # and keep them within 5° of the bin's down axis (ground truth
                                   # failed blades tilted 15° across a 10 mm ring)
+  centre_on_bore_rim: 1     # centre on the rim the cameras saw, as small_bore and washer: on scene seed 17
+                            # the bearing ring's blades stood 18.7 mm open in its 18 mm bore and 9 of 10
+                            # spun members pressed one blade 0.9-1.6 mm into the wall (tool set, scene seeds
+                            # 11/14/15/17 x plan seeds 1-3: 3966 -> 3985 of 4427 passing; docs/planner.md)
