@@ -130,7 +130,8 @@ struct PlannerOptions {
   bool spin_about_bore_centre = true;
   /// An internal grip's fit is moved across the approach onto the centre of its bore's rim (
   /// RimCentre, the measured edge of the face around the bore) before it is checked, and then
-  /// spun about that axis. Off by default; grippers/small_bore and grippers/washer turn it on.
+  /// spun about that axis. Off by default; grippers/bore, grippers/small_bore and grippers/washer
+  /// turn it on.
   bool centre_on_bore_rim = false;
   /// ... and opened no wider than the rim's diameter less twice this (m): the rim's points lie
   /// a fraction of a sample outside its edge, and the blades stop at the wall.

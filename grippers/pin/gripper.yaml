@@ -3,12 +3,12 @@
 # Meshes: `make_default_gripper --design pin grippers/pin` (tools/make_default_gripper.cc), drawn
 # in the gripper frame G at width.reference.
 #
-# Each fingertip has a concave cylindrical groove of radius 6.5 mm, 2 mm deep, running along x
-# over the finger's 14 mm width: a 13 mm pin lying across the jaws sits in both grooves at once.
+# Each fingertip has a concave cylindrical groove of radius 7 mm, 2 mm deep, running along x
+# over the finger's 14 mm width: a 12-14 mm pin lying across the jaws sits in both grooves at once.
 # The tips end 3.5 mm below the groove axis, so they stay 2.5 mm above the floor under a 12 mm pin.
 format_version: 1
 name: pin
-description: "Parallel jaw, 8-24 mm stroke, 6.5 mm-radius cylindrical groove fingertips for pins"
+description: "Parallel jaw, 8-24 mm stroke, 7 mm-radius cylindrical groove fingertips for pins"
 units: m
 frame:                      # the meshes are drawn in G already
   jaw_axis: [0, 1, 0]       # finger 'positive' opens along +y
