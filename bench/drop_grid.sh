@@ -69,9 +69,11 @@ for key, rs in groups.items():
     parts = sum(r[2] for r in rs) / len(rs)
     passed = sum(r[4] for r in rs)
     planned = sum(r[5] for r in rs)
+    # Runs that planned no grasp have no share; a group of only those has no range.
     shares = [100 * r[4] / r[5] for r in rs if r[5]]
+    spread = f"{min(shares):>10.1f} - {max(shares):.1f} %" if shares else f"{'-':>10}"
     print(f"{key!s:<6} {len(rs):>4d} {parts:>10.2f} {passed:>8d} / {planned:<5d} {100 * passed / max(planned, 1):5.1f} % "
-          f"{min(shares):>10.1f} - {max(shares):.1f} %")
+          f"{spread}")
 # Parts short of 10 grasps on at least half of the runs: what keeps the part count down.
 short = collections.defaultdict(list)
 for s, p, *_ in rows:
