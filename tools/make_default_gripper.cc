@@ -78,8 +78,11 @@ constexpr double kFlatTipChamfer = 0.002;
 // arc of radius reference_width / 2 about the z axis, half_chord either side of the y axis, from
 // the fingertip up band_height; above the band the blade is set back so only the band touches a
 // bore. The blades go into a bore closed and open against its wall. grippers/bore is made for
-// 10-18 mm bores; grippers/small_bore's blades are cut to 2/3 the size for the 8 mm bore of a
-// gear lying flat (the 12 mm blades' corners stand 2.9 mm off the axis, an 8 mm bore's wall
+// 10-18 mm bores, with a 5 mm arc tighter than all of them (a 6 mm arc, conformal with a 12 mm
+// bore, touched it at a corner when off the axis: the M12 flange nut passed 16 of 40 grasps on
+// scene seeds 14 and 17, plan seeds 1-2, against 40 of 40 with the 5 mm arc).
+// grippers/small_bore's blades are cut to 2/3 the size for the 8 mm bore of a gear lying flat
+// (closed to 8 mm, the bore blades' corners stand 2.6 mm off the axis, an 8 mm bore's wall
 // 1.9 mm there, so they do not go in), with a 3 mm arc, tighter than the bore: a blade off the
 // axis then touches at its apex, not at a corner. grippers/washer's band is only 2 mm tall, for
 // the 2-3 mm bore wall of a washer lying flat.
@@ -92,7 +95,7 @@ struct BoreDesign {
   double relief;            // Above the band: the apex set back by this much.
   double upper_half_chord;  // The blade above the band, along x.
 };
-constexpr BoreDesign kBore = {0.012, 0.0035, 0.0025, 0.004, 0.008, 0.0015, 0.003};
+constexpr BoreDesign kBore = {0.010, 0.0035, 0.0025, 0.004, 0.008, 0.0015, 0.003};
 constexpr BoreDesign kSmallBore = {0.006, 0.0023, 0.0017, 0.004, 0.008, 0.001, 0.002};
 // Washers lying flat: a 2 mm band at the very tip (the bore's wall is 2-3 mm tall), a 4 mm arc
 // tighter than a 10.5 mm bore, the blade above set back only 0.5 mm.

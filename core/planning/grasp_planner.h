@@ -136,6 +136,10 @@ struct PlannerOptions {
   /// ... and opened no wider than the rim's diameter less twice this (m): the rim's points lie
   /// a fraction of a sample outside its edge, and the blades stop at the wall.
   double bore_rim_clearance = 0.0002;
+  /// ... sought within this of the fit's axis (m; RimCentreOptions::search). grippers/bore
+  /// looks 5 mm out: its 5 mm-radius blades fit an 18 mm bore at a chord as well as at its
+  /// diameter, and within 2.5 mm no rim was found for 101 of 200 runs on a bearing ring.
+  double bore_rim_search = 0.0025;
   /// Slid family members: a fit that was a new grasp and leaves a translation free (a shaft
   /// slides along a groove, flat pads over two parallel walls) is also moved along each free
   /// direction by ±step, ±2·step, ... up to max_slide (m; step 0 = none), and each copy that

@@ -125,6 +125,8 @@ const std::vector<Entry>& Entries() {
                     "move an internal grip onto the centre of its bore's rim (0/1)"),
       FITGRASP_REAL("bore_rim_clearance", bore_rim_clearance, 0.0, 0.005,
                     "a rim-centred grip opens to the rim's diameter less twice this, m"),
+      FITGRASP_REAL("bore_rim_search", bore_rim_search, 0.0005, 0.01,
+                    "a bore's rim is sought within this of the fitted blades' axis, m"),
       FITGRASP_FLAG("spin_about_bore_centre", spin_about_bore_centre,
                     "spin an internal grip about its bore's fitted axis (0/1)"),
       FITGRASP_FLAG("free_rotation_polish_tilted", free_rotation.polish_tilted,

@@ -3,19 +3,21 @@
 # and rings lying flat (an O-ring too). Format: docs/gripper-format.md.
 # Meshes: `make_default_gripper --design bore grippers/bore` (tools/make_default_gripper.cc).
 #
-# Each blade's outer face is a convex arc of radius 6 mm about the z axis, 7 mm wide (x) and
+# Each blade's outer face is a convex arc of radius 5 mm about the z axis, 7 mm wide (x) and
 # 8 mm tall (z) from the fingertip up; above it the blade is set back 1.5 mm. Width = distance
-# between the two arc apexes, so a bore of diameter D is held at width D.
+# between the two arc apexes, so a bore of diameter D is held at width D. The arc is tighter
+# than every bore it is made for (10-18 mm), so a blade off the axis touches at its apex: a 6 mm
+# arc touched a 12 mm bore at a corner (docs/planner.md, thirty-fourth Measured entry).
 format_version: 1
 name: bore
-description: "Parallel jaw, internal grip, 8-20 mm bores, 6 mm-radius convex blades"
+description: "Parallel jaw, internal grip, 8-20 mm bores, 5 mm-radius convex blades"
 units: m
 grip: internal              # the blades open to grip
 width:
   min: 0.008
   max: 0.020
   initial: 0.009            # ISF starts with the blades nearly closed and opens them
-  reference: 0.012
+  reference: 0.010
 fingers:
   - name: left
     side: negative
@@ -47,6 +49,8 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   seed_cone_half_angle: 0         # start upright: the blades' tilt in a bore is barely constrained
   reach_cone_half_angle: 0.087    # and keep them within 5° of the bin's down axis (ground truth
                                   # failed blades tilted 15° across a 10 mm ring)
+  bore_rim_search: 0.005    # the 5 mm arcs fit an 18 mm bore at a chord as well as at its diameter:
+                            # within 2.5 mm no rim was found on scene seed 14's bearing ring (0 grasps)
   centre_on_bore_rim: 1     # centre on the rim the cameras saw, as small_bore and washer: on scene seed 17
                             # the bearing ring's blades stood 18.7 mm open in its 18 mm bore and 9 of 10
                             # spun members pressed one blade 0.9-1.6 mm into the wall (tool set, scene seeds

@@ -139,6 +139,20 @@ TEST(RimCentreTest, AFaceThinnedNextToItsNearEdgeMovesTheCentreLess) {
   EXPECT_LT(std::abs(rim->centre_C.y()), 2e-4);
 }
 
+TEST(RimCentreTest, AFitOnAChordFarOffTheAxisNeedsTheWiderSearch) {
+  // Blades that fit the bore at a chord 3.5 mm off its axis: beyond the default 2.5 mm search
+  // the best centre lies at the search's end, which is refused; within 5 mm it is the axis.
+  const ScenePyramid scene = TopFaceAroundBore([](double, double) { return true; });
+  const Eigen::Isometry3d X_CG = testing::Pose({0.0, 0.0035, 0.0}, {0, 0, 0});
+
+  EXPECT_FALSE(RimCentre(scene, X_CG, 0.0037, kTipZ).has_value());
+  const std::optional<BoreRim> rim = RimCentre(scene, X_CG, 0.0037, kTipZ, {.search = 0.005});
+
+  ASSERT_TRUE(rim.has_value());
+  EXPECT_LT(rim->centre_C.head<2>().norm(), 1e-4);
+  EXPECT_LT(rim->X_CG.translation().head<2>().norm(), 1e-4);
+}
+
 TEST(RimCentreTest, HalfAFaceOrAnotherSizeOfBoreGivesNoRim) {
   const ScenePyramid half = TopFaceAroundBore([](double x, double) { return x > 0.0; });
   const ScenePyramid whole = TopFaceAroundBore([](double, double) { return true; });
