@@ -277,10 +277,9 @@ SeedRun Evaluate(const GripperModel& gripper, const GripperCollisionVolume& coll
   // Blades in a small bore or a washer's are centred on its rim, the measured edge of the face
   // around it.
   if (o.centre_on_bore_rim && gripper.grip() == GripKind::kInternal && fit.ok() && fit->ok()) {
-    if (const std::optional<BoreRim> rim =
-            RimCentre(scene.pyramid(), fit->X_CG, 0.5 * fit->width,
-                      gripper.contact_samples(0).p_GP.row(2).maxCoeff(),
-                      {.search = o.bore_rim_search})) {
+    if (const std::optional<BoreRim> rim = RimCentre(
+            scene.pyramid(), fit->X_CG, 0.5 * fit->width,
+            gripper.contact_samples(0).p_GP.row(2).maxCoeff(), {.search = o.bore_rim_search})) {
       // Opened no wider than the rim less the clearance: blades stop at the wall. A rim the
       // jaw cannot open to (or close inside) is no grasp for it.
       const double rim_width = 2.0 * (rim->radius - o.bore_rim_clearance);
