@@ -182,6 +182,9 @@ const std::vector<Entry>& Entries() {
                     "spacing of the virtual points down a wall, m"),
       FITGRASP_INT("side_completion_look_ahead", scene.side_completion.look_ahead_cells, 1, 20,
                    "cells beyond an edge whose highest level a virtual wall goes down to"),
+      FITGRASP_REAL("side_completion_end_tilt", scene.side_completion.max_end_edge_tilt, 0.0,
+                    1.5707963267948966,
+                    "tilted faces up to this from up get walls at their ends, rad"),
       FITGRASP_REAL("flat_part_min_height", scene.flat_parts.min_height, 0.0, 0.005,
                     "find parts lying flat this high and up, below the floor margin, m (0 = off)"),
   };

@@ -70,6 +70,8 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     }
   }
   const double cos_tilt = std::cos(options.max_edge_tilt);
+  const double cos_end_tilt = std::cos(std::max(options.max_edge_tilt, options.max_end_edge_tilt));
+  const double cos_end_turn = std::cos(options.end_edge_min_turn);
   const int da[4] = {1, -1, 0, 0}, db[4] = {0, 0, 1, -1};
   // Pass 1: edge cells. A top-face cell is on an edge when, in one of the four grid directions,
   // the cell behind it is seen at about its height and the cell beyond is a cliff (empty or at
@@ -78,6 +80,7 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
   struct Edge {
     Eigen::Vector2d out;  // Sum of the cliff directions.
     double low;           // The walls below the cell go down to this height above the plane.
+    bool tilted;          // Its top point is tilted past max_edge_tilt: a tilted face's end.
   };
   std::vector<Edge> edges;
   std::vector<int> edge_of(top.size(), -1);
@@ -86,7 +89,8 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
       const size_t k = static_cast<size_t>(b) * static_cast<size_t>(nu) + static_cast<size_t>(a);
       if (top[k] < 0) continue;
       const int i = top[k];
-      if (cloud.normals.col(i).dot(up) < cos_tilt) continue;  // Not a top face: no sharp edge.
+      // Not a top face (nor a tilted face's end, tested per point below): no sharp edge.
+      if (cloud.normals.col(i).dot(up) < cos_end_tilt) continue;
       const double h = height[k];
       Eigen::Vector2d out_sum = Eigen::Vector2d::Zero();
       double low = h;
@@ -121,7 +125,7 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
       }
       if (out_sum.squaredNorm() < 0.5) continue;  // No cliff, or two opposite ones cancel.
       edge_of[k] = static_cast<int>(edges.size());
-      edges.push_back({out_sum.normalized(), low});
+      edges.push_back({out_sum.normalized(), low, cloud.normals.col(i).dot(up) < cos_tilt});
     }
   }
   // Face points per cell (CSR): the points of a cell within min_step of its top, the top face
@@ -207,6 +211,14 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
       if (gap < 0.5 * std::numbers::pi) continue;
       const Eigen::Vector2d outward(std::cos(middle), std::sin(middle));
       if (outward.dot(e.out) < 0.0) continue;  // A gap away from this cell's cliff.
+      const Eigen::Vector3d n = cloud.normals.col(i);
+      const double n_up = n.dot(up);
+      if (e.tilted && n_up < cos_tilt) {
+        // A tilted face: sharp only at its end, where the face runs across the cliff.
+        if (n_up < cos_end_tilt) continue;
+        const Eigen::Vector2d n_h(n.dot(u), n.dot(v));
+        if (std::abs(n_h.normalized().dot(outward)) > cos_end_turn) continue;
+      }
       boundary.push_back({q, outward, hq, e.low});
     }
   }

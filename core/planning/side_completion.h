@@ -26,6 +26,15 @@ struct SideCompletionOptions {
   /// point is within this angle of "up"; silhouettes of round parts (normals already near
   /// horizontal) get no wall, since their hidden surface curves back in.
   double max_edge_tilt = std::numbers::pi / 6.0;  // 30°
+  /// An edge point tilted more than max_edge_tilt, up to this, is still sharp when its face runs
+  /// across the cliff rather than down into it: its normal's horizontal part at least
+  /// end_edge_min_turn from the edge's outward direction. A hexagon lying on a flat has 60°
+  /// faces whose ends are one plane with its top face's end; a shaft's end is a disc below the
+  /// ends of its tilted flanks. Their silhouettes along the part (normal turned outward) still
+  /// get no wall. Radians; max_edge_tilt or less turns this off. Ten-gripper tool set over the
+  /// middle drops: 35.17 → 36.42 parts with ≥ 10 grasps, 91.2 → 92.4 % passing (docs/planner.md).
+  double max_end_edge_tilt = 1.3089969389957472;      // 75°
+  double end_edge_min_turn = std::numbers::pi / 3.0;  // 60°
   /// Beyond an edge, the wall goes down to the highest level seen within this many cells (the
   /// floor when none is seen). The cell right beyond must be empty or at least min_step lower:
   /// a cliff, not a curved surface falling away.

@@ -231,6 +231,74 @@ TEST(SideCompletionTest, HexPrismWallsFollowItsSixSides) {
   EXPECT_GT(on_plane, 0.9 * away_from_corners);
 }
 
+// What a camera above sees of a 17 mm hexagon bar, 30 mm long along x, lying on a flat on the
+// floor at z = 0.5: its top face (|y| <= 4.9 mm) and its two upper faces tilted 60°, on a
+// 0.75 mm lattice thinned on 1.5 mm, and the floor around it.
+PointCloud HexBarLyingOnAFlat() {
+  const double af = 0.017, half_length = 0.015;
+  const double corner = 0.5 * af / std::cos(std::numbers::pi / 6.0);  // 9.8 mm.
+  const double tan60 = std::tan(std::numbers::pi / 3.0);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -half_length; x <= half_length + 1e-9; x += 0.00075) {
+    for (double y = -corner; y <= corner + 1e-9; y += 0.00075) {
+      const double a = std::abs(y);
+      const bool top = a <= 0.5 * corner;
+      const double h = top ? af : 0.5 * af + (corner - a) * tan60;
+      p.emplace_back(x, y, 0.5 - h);
+      n.push_back(top ? Eigen::Vector3d(0, 0, -1)
+                      : Eigen::Vector3d(0, std::copysign(std::sin(std::numbers::pi / 3.0), y),
+                                        -std::cos(std::numbers::pi / 3.0)));
+    }
+  }
+  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
+  for (int i = 0; i < floor.size(); ++i) {
+    const Eigen::Vector3d q = floor.points.col(i);
+    if (std::abs(q.x()) <= half_length + 0.002 && std::abs(q.y()) <= corner + 0.002) continue;
+    p.push_back(q);
+    n.push_back(floor.normals.col(i));
+  }
+  return VoxelThin(testing::CloudFrom(p, n), 0.0015);
+}
+
+// Its end faces are hexagons: below the top face's ends and the tilted faces' ends alike. The
+// tilted faces' long sides are a silhouette (the lower faces turn back in) and get no wall.
+TEST(SideCompletionTest, AHexBarLyingOnAFlatGetsEndWallsBelowItsTiltedFacesToo) {
+  const PointCloud seen = HexBarLyingOnAFlat();
+  SideCompletionOptions top_only = kOn;
+  top_only.max_end_edge_tilt = 0.0;
+
+  const PointCloud walls = CompleteOccludedSides(seen, Floor(), kOn);
+  const PointCloud top_walls = CompleteOccludedSides(seen, Floor(), top_only);
+
+  // Wall points below the tilted faces' ends (|y| beyond the top face's 4.9 mm) and along the
+  // bar's long sides.
+  auto count = [](const PointCloud& w, int* under_tilted_ends, int* along_sides, int* on_ends) {
+    *under_tilted_ends = *along_sides = *on_ends = 0;
+    for (int i = 0; i < w.size(); ++i) {
+      const Eigen::Vector3d q = w.points.col(i);
+      const bool end = std::abs(q.x()) > 0.013;
+      if (end && std::abs(q.y()) > 0.0055) {
+        ++*under_tilted_ends;
+        *on_ends += std::abs(std::abs(q.x()) - 0.015) < 0.001 &&
+                    std::abs(w.normals.col(i).x()) > std::cos(15.0 * std::numbers::pi / 180.0);
+      }
+      if (!end && std::abs(q.y()) > 0.0055) ++*along_sides;
+    }
+  };
+  int tilted_ends = 0, sides = 0, on_ends = 0;
+  count(walls, &tilted_ends, &sides, &on_ends);
+  int top_tilted_ends = 0, top_sides = 0, top_on_ends = 0;
+  count(top_walls, &top_tilted_ends, &top_sides, &top_on_ends);
+  EXPECT_GT(tilted_ends, 60);  // Two ends, 4 mm a side beyond the top face, down to the floor.
+  EXPECT_GT(on_ends, 0.9 * tilted_ends);
+  EXPECT_EQ(sides, 0);
+  EXPECT_EQ(top_tilted_ends, 0);
+  EXPECT_EQ(top_sides, 0);
+  EXPECT_GT(top_walls.size(), 40);  // The top face's ends still get theirs.
+  std::printf("hex bar end walls: %d points below the tilted faces' ends (%d on the end planes)\n",
+              tilted_ends, on_ends);
+}
+
 // A gear's top face lying flat (10 mm tall) around an 8 mm bore the cameras do not see into:
 // beyond its edge lies nothing for 8 mm, then the far rim at the same height. The wall goes
 // down to the highest level seen within the look-ahead: 4 cells of 2 mm reach the far rim and
