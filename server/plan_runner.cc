@@ -89,6 +89,11 @@ absl::StatusOr<PreparedTool> PlanRunner::PrepareTool(const std::string& name,
       Within(tool.options.max_grasps, limits_.max_grasps, "max_grasps", "max_grasps"));
   FITGRASP_RETURN_IF_ERROR(
       Within(tool.options.max_isf_runs, limits_.max_isf_runs, "max_isf_runs", "max_isf_runs"));
+  if (tool.options.short_list_isf_runs > limits_.max_isf_runs) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("short_list_isf_runs ", tool.options.short_list_isf_runs, " is outside [0, ",
+                     limits_.max_isf_runs, "] (ServerLimits.max_isf_runs)"));
+  }
   if (!(tool.options.time_budget_s > 0.0 &&
         tool.options.time_budget_s <= limits_.max_time_budget_s)) {
     return absl::InvalidArgumentError(absl::StrCat("time_budget_s ", tool.options.time_budget_s,

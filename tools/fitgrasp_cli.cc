@@ -494,6 +494,7 @@ int RunPlan(const PlanArgs& args) {
                                {{"grasps", result->grasps.size()},
                                 {"explorer", result->explorer},
                                 {"isf_runs", result->isf_runs},
+                                {"short_list_runs", result->short_list_runs},
                                 {"duplicates", result->duplicates},
                                 {"skipped_seeds", result->skipped_seeds},
                                 {"tilted_grasps", result->tilted_grasps},
@@ -557,6 +558,10 @@ int RunPlan(const PlanArgs& args) {
       "stop: %s)\n",
       result->grasps.size(), result->tilted_grasps, result->explorer.c_str(), result->isf_runs,
       result->duplicates, result->stop_reason.c_str());
+  if (result->short_list_runs) {
+    std::printf("short of %d grasps after the first ISF runs: planned on to short_list_isf_runs\n",
+                request.options.max_grasps);
+  }
   if (result->grasps.empty()) std::printf("%s\n", result->no_grasp_reason.c_str());
   std::printf("time: prepare %.1f ms, first grasp %.1f ms, plan %.1f ms, total %.1f ms\n",
               result->prepare_ms, result->first_grasp_ms, result->total_ms, total_ms);

@@ -499,6 +499,10 @@ absl::Status Validate(const PlannerOptions& o) {
   if (o.max_isf_runs < 1)
     return absl::InvalidArgumentError(
         absl::StrCat("max_isf_runs must be >= 1, got ", o.max_isf_runs));
+  if (o.short_list_isf_runs < 0) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("short_list_isf_runs must be >= 0, got ", o.short_list_isf_runs));
+  }
   if (!(o.score_rms > 0.0))
     return absl::InvalidArgumentError(absl::StrCat("score_rms must be > 0 m, got ", o.score_rms));
   if (!(o.collision.approach_margin >= 0.0))
@@ -631,13 +635,21 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
   result.prepare_times = scene.times();
   std::vector<GraspCandidate> accepted;
   int proposed = 0;
+  int run_budget = o.max_isf_runs;
+  // Short of max_grasps at the end of the budget: go on to the short-list budget, once.
+  const auto extend_budget = [&] {
+    if (run_budget >= o.short_list_isf_runs) return false;
+    run_budget = o.short_list_isf_runs;
+    result.short_list_runs = true;
+    return true;
+  };
   result.stop_reason = "isf_budget";
   while (true) {
     if (static_cast<int>(accepted.size()) >= o.max_grasps) {
       result.stop_reason = "max_grasps";
       break;
     }
-    if (result.isf_runs >= o.max_isf_runs) break;
+    if (result.isf_runs >= run_budget && !extend_budget()) break;
     if (cancelled()) {
       result.stop_reason = "cancelled";
       break;
@@ -647,7 +659,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
           control.deadline && *control.deadline <= deadline ? "deadline" : "time_budget";
       break;
     }
-    std::vector<Seed> seeds = ex->Propose(std::min(o.batch_size, o.max_isf_runs - result.isf_runs));
+    std::vector<Seed> seeds = ex->Propose(std::min(o.batch_size, run_budget - result.isf_runs));
     if (seeds.empty()) {
       result.stop_reason = "explorer_exhausted";
       break;
@@ -668,7 +680,7 @@ absl::StatusOr<PlanResult> GraspPlanner::Plan(const GripperModel& gripper,
         return near;
       });
       if (seeds.empty()) {
-        if (proposed >= kMaxProposalsPerRun * o.max_isf_runs) {
+        if (proposed >= kMaxProposalsPerRun * run_budget && !extend_budget()) {
           result.stop_reason = "explorer_exhausted";
           break;
         }

@@ -30,6 +30,14 @@ namespace fitgrasp {
 struct PlannerOptions {
   int max_grasps = 10;     ///< Stop after this many accepted, distinct grasps (>= 1).
   int max_isf_runs = 200;  ///< Seed budget (guided-sampling samples), >= 1.
+  /// Past the paper: a plan still short of max_grasps after max_isf_runs goes on up to this many
+  /// ISF runs in all (<= max_isf_runs: stop at max_isf_runs). A part that gives few fits often
+  /// needs more starts than the guided sampling's first 200 to find its few poses, while a part
+  /// that gives its grasps early never pays for them: the tool set on the 58 (drop, plan seed,
+  /// part) runs of the single-part grid short of 10 grasps, 207 → 332 grasps, 13 of them
+  /// reaching 10 (docs/planner.md). A tool set asks for them only when its merged list is short
+  /// (PlanWithToolSet).
+  int short_list_isf_runs = 600;
   /// Seeds evaluated per round of guided sampling. Fixed (not the thread count) so that one seed
   /// gives one output on any machine.
   int batch_size = 4;
@@ -230,6 +238,8 @@ struct PlanResult {
   std::string stop_reason;
   std::string explorer;
   int isf_runs = 0;
+  /// The plan was short of max_grasps after max_isf_runs and went on to short_list_isf_runs.
+  bool short_list_runs = false;
   std::map<std::string, int>
       rejections;  ///< Reason -> count (isf:*, width_limit, collision:*, ...).
   int duplicates = 0;

@@ -59,6 +59,8 @@ const std::vector<Entry>& Entries() {
   static const std::vector<Entry>* entries = new std::vector<Entry>{
       FITGRASP_INT("max_grasps", max_grasps, 1, 10000, "stop after this many distinct grasps"),
       FITGRASP_INT("max_isf_runs", max_isf_runs, 1, 1000000, "seed budget"),
+      FITGRASP_INT("short_list_isf_runs", short_list_isf_runs, 0, 1000000,
+                   "a plan short of max_grasps goes on to this many ISF runs"),
       FITGRASP_INT("batch_size", batch_size, 1, 256, "seeds per guided-sampling round"),
       FITGRASP_REAL("time_budget_s", time_budget_s, 1e-3, 3600.0, "planning time budget, s"),
       FITGRASP_REAL("min_finger_coverage", min_finger_coverage, 0.0, 1.0,

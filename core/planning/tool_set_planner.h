@@ -39,7 +39,10 @@ struct ToolSetPlanResult {
   /// cut short by the caller's control; else "empty_bin" when every tool's was; else
   /// "tools_exhausted" (every tool planned to its own stop).
   std::string stop_reason;
-  int isf_runs = 0;              ///< Over all tools.
+  int isf_runs = 0;  ///< Over all tools and rounds.
+  /// The first round's merged list was short of max_grasps, and tools planned again to their
+  /// short_list_isf_runs (their per_tool entries are the second round's plans).
+  bool short_list_round = false;
   double first_grasp_ms = -1.0;  ///< Since the call; -1 when no tool found one.
   /// Thinning the cloud and estimating its normals once for every tool, ms (0 when each tool
   /// prepared its own: the cloud had normals, or the tools thin or estimate differently).

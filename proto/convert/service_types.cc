@@ -55,6 +55,7 @@ PlanReply ToolSetReply(const ToolSetPlanResult& set, const std::vector<std::stri
   r.grasps = set.grasps;
   r.stop_reason = set.stop_reason;
   r.isf_runs = set.isf_runs;
+  r.short_list_runs = set.short_list_round;
   r.first_grasp_ms = set.first_grasp_ms;
   r.total_ms = set.total_ms;
   r.no_grasp_reason = set.no_grasp_reason;

@@ -627,6 +627,8 @@ TEST(GraspPlannerTest, FlatPadsBesideAWallLeanTheirPalmAwayFromIt) {
   // as well (here 20° and 40° members pass either way); without that family only the turns
   // off the obstacle are left.
   leaning.options.free_rotation_tilt_step = 0.0;
+  // At this budget: 600 runs find an upright grasp the wall leaves room for.
+  leaning.options.short_list_isf_runs = 0;
   PlanRequest upright = leaning;
   upright.options.collision_tilt_step = 0.0;
   const GraspPlanner planner;
@@ -683,6 +685,42 @@ TEST(GraspPlannerTest, SameSeedGivesTheSameGraspsWithOrWithoutAPool) {
     EXPECT_EQ(a->grasps[i].seed_index, b->grasps[i].seed_index);
   }
   EXPECT_EQ(a->isf_runs, b->isf_runs);
+}
+
+// A plan short of max_grasps after max_isf_runs goes on, once, to short_list_isf_runs: the
+// same runs and grasps as a plan given that many from the start. One that fills its list first
+// stops where it did.
+TEST(GraspPlannerTest, AShortPlanGoesOnToTheShortListBudget) {
+  const GraspPlanner planner;
+  PlanRequest extended = ShaftRequest(3);
+  extended.options.max_grasps = 50;  // More than the shaft gives: the list stays short.
+  extended.options.max_isf_runs = 24;
+  extended.options.short_list_isf_runs = 60;
+  extended.options.skip_seeds_near_grasps = 0.0;  // Every proposed seed runs.
+  PlanRequest whole = extended;
+  whole.options.max_isf_runs = 60;
+  whole.options.short_list_isf_runs = 0;
+  PlanRequest full = ShaftRequest(3);
+  full.options.max_grasps = 1;
+  full.options.short_list_isf_runs = 600;
+
+  const auto a = planner.Plan(DefaultGripper(), DefaultVolume(), extended);
+  const auto b = planner.Plan(DefaultGripper(), DefaultVolume(), whole);
+  const auto c = planner.Plan(DefaultGripper(), DefaultVolume(), full);
+
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  EXPECT_TRUE(a->short_list_runs);
+  EXPECT_FALSE(b->short_list_runs);
+  EXPECT_EQ(a->isf_runs, 60);
+  EXPECT_EQ(b->isf_runs, 60);
+  ASSERT_EQ(a->grasps.size(), b->grasps.size());
+  ASSERT_GE(a->grasps.size(), 2u);
+  for (size_t i = 0; i < a->grasps.size(); ++i) {
+    EXPECT_TRUE(a->grasps[i].X_CG.isApprox(b->grasps[i].X_CG, 1e-12)) << "grasp " << i;
+  }
+  EXPECT_EQ(c->grasps.size(), 1u);
+  EXPECT_FALSE(c->short_list_runs);
+  EXPECT_LT(c->isf_runs, full.options.max_isf_runs);
 }
 
 TEST(GraspPlannerTest, RecordsWhatBecameOfEveryIsfRunWhenAsked) {
@@ -844,6 +882,7 @@ TEST(GraspPlannerTest, ATableAloneGivesNoGraspAndSaysWhy) {
   PlanRequest request = ShaftRequest();
   request.cloud = testing::TableOnly();
   request.options.max_isf_runs = 40;
+  request.options.short_list_isf_runs = 0;
 
   const auto result = planner.Plan(DefaultGripper(), DefaultVolume(), request);
 

@@ -1,5 +1,6 @@
 #include "core/planning/tool_set_planner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <map>
 #include <optional>
@@ -43,6 +44,7 @@ Tool ToolOf(const std::string& name, int max_grasps) {
   EXPECT_THAT(ApplyGripperPlannerDefaults(l.gripper.spec(), &t.options), testing::IsOk());
   t.options.max_grasps = max_grasps;
   t.options.max_isf_runs = 80;
+  t.options.short_list_isf_runs = 0;  // AShortMergedListPlansTheToolsAgain... turns it on.
   t.options.time_budget_s = 30.0;
   return t;
 }
@@ -138,6 +140,62 @@ TEST(ToolSetPlannerTest, AGripperThatFitsNothingAddsNothing) {
       EXPECT_EQ(set->grasps[i].width, alone->grasps[i].width);
     }
   }
+}
+
+// Each tool first plans to its max_isf_runs. Only when the merged list is short do the tools
+// that ran out of runs plan again, to their short_list_isf_runs: the same seed repeats their
+// first runs, so every first-round grasp is kept, and none is streamed twice.
+TEST(ToolSetPlannerTest, AShortMergedListPlansTheToolsAgainToTheirShortListBudget) {
+  const GraspPlanner planner;
+  std::vector<Tool> tools = {ToolOf("flat_pad", 30), ToolOf("plate", 30)};
+  for (Tool& t : tools) {
+    t.options.max_isf_runs = 24;
+    t.options.short_list_isf_runs = 72;
+    t.options.skip_seeds_near_grasps = 0.0;  // Every proposed seed runs: the run counts are exact.
+  }
+  std::vector<Tool> first_round = tools;
+  for (Tool& t : first_round) t.options.short_list_isf_runs = 0;
+  std::vector<Tool> filled = tools;
+  const PlanRequest request = Request(testing::FlatBarOnTable(), 60);  // Never filled.
+  std::vector<GraspCandidate> streamed;
+
+  const auto set = PlanWithToolSet(planner, tools, request,
+                                   [&](const GraspCandidate& g) { streamed.push_back(g); });
+  const auto before = PlanWithToolSet(planner, first_round, request);
+  const auto full = PlanWithToolSet(planner, filled, Request(testing::FlatBarOnTable(), 1));
+
+  ASSERT_TRUE(set.ok() && before.ok() && full.ok());
+  EXPECT_TRUE(set->short_list_round);
+  EXPECT_FALSE(before->short_list_round);
+  size_t grasps = 0;
+  for (size_t t = 0; t < tools.size(); ++t) {
+    SCOPED_TRACE(tools[t].gripper->name());
+    const PlanResult& now = set->per_tool[t];
+    const PlanResult& then = before->per_tool[t];
+    EXPECT_EQ(then.isf_runs, 24);
+    EXPECT_EQ(now.isf_runs, 72);
+    EXPECT_TRUE(now.short_list_runs);
+    ASSERT_GE(now.grasps.size(), then.grasps.size());
+    for (const GraspCandidate& g : then.grasps) {
+      EXPECT_TRUE(std::any_of(now.grasps.begin(), now.grasps.end(), [&](const GraspCandidate& h) {
+        return h.X_CG.isApprox(g.X_CG, 1e-12);
+      }));
+    }
+    grasps += now.grasps.size();
+  }
+  EXPECT_GT(grasps, before->grasps.size());
+  EXPECT_EQ(set->isf_runs, 2 * 24 + 2 * 72);
+  EXPECT_EQ(streamed.size(), grasps);  // Each grasp once, the repeated first round's too.
+  for (size_t i = 0; i < streamed.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      EXPECT_FALSE(streamed[i].tool == streamed[j].tool &&
+                   streamed[i].X_CG.isApprox(streamed[j].X_CG, 1e-12))
+          << "grasp " << i << " streamed twice";
+    }
+  }
+  EXPECT_EQ(full->grasps.size(), 1u);  // Filled in the first round: no second.
+  EXPECT_FALSE(full->short_list_round);
+  EXPECT_EQ(full->isf_runs, full->per_tool[0].isf_runs + full->per_tool[1].isf_runs);
 }
 
 TEST(ToolSetPlannerTest, APassedDeadlinePlansNoToolAndSaysSo) {
