@@ -49,8 +49,9 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
   seed_cone_half_angle: 0         # start upright: the blades' tilt in a bore is barely constrained
   reach_cone_half_angle: 0.087    # and keep them within 5° of the bin's down axis (ground truth
                                   # failed blades tilted 15° across a 10 mm ring)
-  approach_margin: 0.001    # blades enter a bore closed: a 12 mm bore leaves them 1.6-2 mm, so the 3 mm
+  approach_margin: 0.0005   # blades enter a bore closed: a 12 mm bore leaves them 1.6-2 mm, so the 3 mm
                             # margin ranked every grasp in one after all clear ones in a tool set
+                            # (1 mm -> 0.5 mm: 4033 -> 4039 of 4427 passing, docs/planner.md)
   bore_rim_search: 0.005    # the 5 mm arcs fit an 18 mm bore at a chord as well as at its diameter:
                             # within 2.5 mm no rim was found on scene seed 14's bearing ring (0 grasps)
   centre_on_bore_rim: 1     # centre on the rim the cameras saw, as small_bore and washer: on scene seed 17
