@@ -150,6 +150,11 @@ std::vector<BadPlan> BadPlans() {
          (*r->mutable_overrides()->mutable_by_name())["max_isf_runs"] = 1e6;
        },
        grpc::StatusCode::INVALID_ARGUMENT, "max_isf_runs 1000000 is outside [1, 100000]"},
+      {"ShortListAboveTheLimit",
+       [](v1::PlanRequest* r) {
+         (*r->mutable_overrides()->mutable_by_name())["short_list_isf_runs"] = 2e5;
+       },
+       grpc::StatusCode::INVALID_ARGUMENT, "short_list_isf_runs 200000 is outside [0, 100000]"},
       {"UnknownNamedOption",
        [](v1::PlanRequest* r) { (*r->mutable_overrides()->mutable_by_name())["warp_speed"] = 1; },
        grpc::StatusCode::INVALID_ARGUMENT, "unknown planner option 'warp_speed'"},
