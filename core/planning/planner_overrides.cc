@@ -187,6 +187,11 @@ const std::vector<Entry>& Entries() {
       FITGRASP_REAL("side_completion_end_tilt", scene.side_completion.max_end_edge_tilt, 0.0,
                     1.5707963267948966,
                     "tilted faces up to this from up get walls at their ends, rad"),
+      FITGRASP_REAL("side_completion_max_lean", scene.side_completion.max_wall_lean, 0.0,
+                    1.0471975511965976,
+                    "walls lean with their face's tilt up to this, rad (0 = off)"),
+      FITGRASP_REAL("side_completion_min_lean", scene.side_completion.min_wall_lean, 0.0,
+                    1.0471975511965976, "walls lean only when their face is tilted this much, rad"),
       FITGRASP_REAL("flat_part_min_height", scene.flat_parts.min_height, 0.0, 0.005,
                     "find parts lying flat this high and up, below the floor margin, m (0 = off)"),
   };

@@ -271,21 +271,75 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
     line.position = e.position + mean.dot(line.normal) * line.normal;
     return line;
   };
+  std::vector<double> slopes;
   for (const Boundary& e : boundary) {
     // A long straight edge gets its direction from its whole length; a short or curved one
     // from the points next to it.
     std::optional<Line> line = fit_line(e, options.long_edge_fit_radius);
+    const bool long_line = line.has_value();
     if (!line) line = fit_line(e, options.edge_fit_radius);
     const Eigen::Vector2d normal = line ? line->normal : e.out;
     Eigen::Vector2d position = line ? line->position : e.position;
     position += options.edge_offset * normal;
-    const Eigen::Vector3d out_dir = normal.x() * u + normal.y() * v;
+    const Eigen::Vector3d out_h = normal.x() * u + normal.y() * v;
     const Eigen::Vector3d base = position.x() * u + position.y() * v - offset * up;
+    // The wall stands square to the face it hangs from: below a face sloping down across a long
+    // straight edge (a pitched part's end) it leans in. `lean` is its run inward per metre of
+    // drop, and its normal turns to match. The median slope of the face's normals toward the
+    // cliff between `near_m` and `far_m` behind the edge (within `far_m` of the boundary point),
+    // when lean_min_points say it and min_lean_agreement of them lean its way; the normals right
+    // at the edge blend in the drop and lean out.
+    double lean = 0.0;
+    const auto face_slope = [&](double near_m, double far_m) -> std::optional<double> {
+      slopes.clear();
+      const int reach = std::max(1, static_cast<int>(std::ceil(far_m / cell)));
+      const int a = std::clamp(static_cast<int>((e.position.x() - u_min) / cell), 0, nu - 1);
+      const int b = std::clamp(static_cast<int>((e.position.y() - v_min) / cell), 0, nv - 1);
+      for_cells_near(a, b, reach, [&](size_t k2) {
+        for (int s3 = cell_start[k2]; s3 < cell_start[k2 + 1]; ++s3) {
+          const int j = face[static_cast<size_t>(s3)];
+          const Eigen::Vector2d d = uv(j) - e.position;
+          const double behind = -d.dot(normal);
+          if (behind < near_m || d.norm() > far_m) continue;
+          const Eigen::Vector3d n = cloud.normals.col(j);
+          const double n_up = n.dot(up);
+          if (std::abs(n_up) < 0.5) continue;  // Not the face: a side seen past it.
+          slopes.push_back(n.dot(out_h) / n_up);
+        }
+      });
+      if (slopes.size() < static_cast<size_t>(std::max(1, options.lean_min_points))) {
+        return std::nullopt;
+      }
+      const auto mid = slopes.begin() + static_cast<std::ptrdiff_t>(slopes.size() / 2);
+      std::nth_element(slopes.begin(), mid, slopes.end());
+      const double median = *mid;
+      const auto agree =
+          std::count_if(slopes.begin(), slopes.end(), [&](double x) { return x * median > 0.0; });
+      if (static_cast<double>(agree) <
+          options.min_lean_agreement * static_cast<double>(slopes.size())) {
+        return std::nullopt;
+      }
+      return median;
+    };
+    if (options.max_wall_lean > 0.0 && long_line) {
+      const std::optional<double> near_slope =
+          face_slope(options.lean_band_near, options.lean_band_far);
+      const std::optional<double> far_slope =
+          near_slope ? face_slope(options.lean_band_far, 2.0 * options.lean_band_far)
+                     : std::nullopt;
+      if (near_slope && far_slope &&
+          std::abs(*near_slope - *far_slope) <= options.max_lean_change &&
+          std::abs(std::atan(*near_slope)) >= options.min_wall_lean) {
+        lean = std::tan(
+            std::clamp(std::atan(*near_slope), -options.max_wall_lean, options.max_wall_lean));
+      }
+    }
+    const Eigen::Vector3d out_dir = (out_h - lean * up).normalized();
     // Down to just above the lower level (a point on it belongs to that level), or max_depth.
     const double bottom =
         options.max_depth > 0.0 ? std::max(e.low, e.high - options.max_depth) : e.low;
     for (double z = e.high - options.spacing; z > bottom + 1e-6; z -= options.spacing) {
-      points.push_back(base + z * up);
+      points.push_back(base + z * up - (lean * (e.high - z)) * out_h);
       normals.push_back(out_dir);
       labels.push_back(kVirtualPointLabel);
     }

@@ -58,6 +58,23 @@ struct SideCompletionOptions {
   /// ... moved out by this much, metres: the last point seen on a top face lies about half a
   /// sample spacing inside its edge.
   double edge_offset = 0.0005;
+  /// A wall stands square to the face it hangs from. Where a long straight edge (its line fitted
+  /// within long_edge_fit_radius) ends a face tilted by t across it, the wall leans in by tan(t)
+  /// per metre of drop (out where t < 0), t clamped to ±max_wall_lean; 0 = walls always straight
+  /// down. t is the median slope toward the cliff of the face's normals between lean_band_near
+  /// and lean_band_far behind the edge, taken when |t| >= min_wall_lean, at least
+  /// lean_min_points say it, min_lean_agreement of them lean its way (a face tilted less than its
+  /// normals' noise splits about evenly), and the face keeps that slope, within max_lean_change,
+  /// from lean_band_far to twice that (a pitched part, not a bevel along its edge: a chamfered
+  /// nut's sides stand vertical). A bushing lying pitched 12° had its vertical end wall stand up
+  /// to 3.7 mm outside its end face at the bottom (docs/planner.md, thirty-sixth entry).
+  double min_wall_lean = 0.08726646259971647;  // 5°
+  double max_wall_lean = 0.5235987755982988;   // 30°
+  double lean_band_near = 0.0015;              ///< Metres.
+  double lean_band_far = 0.006;                ///< Metres.
+  int lean_min_points = 15;
+  double min_lean_agreement = 0.8;
+  double max_lean_change = 0.06;  ///< In slope (tan of the tilt).
 };
 
 /// Label of the virtual points in the returned cloud.

@@ -299,6 +299,90 @@ TEST(SideCompletionTest, AHexBarLyingOnAFlatGetsEndWallsBelowItsTiltedFacesToo) 
               tilted_ends, on_ends);
 }
 
+// A 30 x 20 x 10 mm block pitched `tilt` about y, its +x end down on the floor at z = 0.5 and
+// its -x end raised: its top face on a 0.75 mm lattice (the camera at the origin looks down +z),
+// and the floor around it. Its end faces are square to the top face, 10° off vertical: the +x one
+// undercut, the -x one overhanging the floor.
+struct TiltedBlock {
+  Eigen::Vector3d half{0.015, 0.010, 0.005};
+  Eigen::Matrix3d R;
+  Eigen::Vector3d centre;
+};
+
+TiltedBlock PitchedBlock(double tilt) {
+  TiltedBlock b;
+  b.R = Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  b.centre = Eigen::Vector3d(0, 0, 0.5 - std::sin(tilt) * b.half.x() - std::cos(tilt) * b.half.z());
+  return b;
+}
+
+PointCloud SeenFromAbove(const TiltedBlock& b) {
+  std::vector<Eigen::Vector3d> p, n;
+  const double step = 0.00075;
+  for (double x = -b.half.x(); x <= b.half.x() + 1e-9; x += step) {
+    for (double y = -b.half.y(); y <= b.half.y() + 1e-9; y += step) {
+      p.push_back(b.centre + b.R * Eigen::Vector3d(x, y, -b.half.z()));
+      n.push_back(b.R * Eigen::Vector3d(0, 0, -1));
+    }
+  }
+  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
+  for (int i = 0; i < floor.size(); ++i) {
+    const Eigen::Vector3d q = floor.points.col(i);
+    if (std::abs(q.x()) <= b.half.x() + 0.002 && std::abs(q.y()) <= b.half.y() + 0.002) continue;
+    p.push_back(q);
+    n.push_back(floor.normals.col(i));
+  }
+  return testing::CloudFrom(p, n);
+}
+
+TEST(SideCompletionTest, WallsBelowATiltedFaceLeanWithIt) {
+  const TiltedBlock block = PitchedBlock(10.0 * std::numbers::pi / 180.0);
+  const PointCloud seen = SeenFromAbove(block);
+  SideCompletionOptions upright = kOn;
+  upright.max_wall_lean = 0.0;
+
+  // Per end wall point within the end face's height: how far it stands outside that face, and
+  // whether its normal is the face's within 5°. The long sides' walls stay vertical.
+  struct Ends {
+    int points = 0, on_face = 0, square = 0, sides = 0, vertical_sides = 0;
+    double worst = 0.0;
+  };
+  auto measure = [&](const PointCloud& walls) {
+    Ends e;
+    for (int i = 0; i < walls.size(); ++i) {
+      const Eigen::Vector3d q_O = block.R.transpose() * (walls.points.col(i) - block.centre);
+      const Eigen::Vector3d n_O = block.R.transpose() * walls.normals.col(i);
+      if (std::abs(q_O.y()) > block.half.y() - 0.001) {
+        if (std::abs(q_O.x()) > block.half.x() - 0.004) continue;  // A corner: either wall.
+        ++e.sides;
+        e.vertical_sides += std::abs(walls.normals.col(i).z()) < 0.05;
+        continue;
+      }
+      if (std::abs(q_O.x()) < block.half.x() - 0.004 || q_O.z() > block.half.z()) continue;
+      const double out = std::abs(q_O.x()) - block.half.x();
+      ++e.points;
+      e.on_face += std::abs(out) < 0.0005;
+      e.square += std::abs(n_O.x()) > std::cos(5.0 * std::numbers::pi / 180.0);
+      e.worst = std::max(e.worst, std::abs(out));
+    }
+    return e;
+  };
+  const Ends leaning = measure(CompleteOccludedSides(seen, Floor(), kOn));
+  const Ends straight = measure(CompleteOccludedSides(seen, Floor(), upright));
+
+  ASSERT_GT(leaning.points, 40);  // Two ends, 20 mm wide, 10 mm of face below each edge.
+  EXPECT_GT(leaning.on_face, 0.9 * leaning.points);
+  EXPECT_GT(leaning.square, 0.9 * leaning.points);
+  EXPECT_LT(leaning.worst, 0.001);
+  EXPECT_GT(straight.worst, 0.0012);  // Vertical walls: 1.5 mm off at the bottom.
+  EXPECT_GT(leaning.sides, 40);
+  EXPECT_EQ(leaning.vertical_sides, leaning.sides);
+  std::printf(
+      "tilted block end walls: %d points, %d within 0.5 mm of the end faces, worst %.2f mm "
+      "(%.2f mm standing straight)\n",
+      leaning.points, leaning.on_face, 1e3 * leaning.worst, 1e3 * straight.worst);
+}
+
 // A gear's top face lying flat (10 mm tall) around an 8 mm bore the cameras do not see into:
 // beyond its edge lies nothing for 8 mm, then the far rim at the same height. The wall goes
 // down to the highest level seen within the look-ahead: 4 cells of 2 mm reach the far rim and
