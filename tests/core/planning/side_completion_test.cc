@@ -383,6 +383,48 @@ TEST(SideCompletionTest, WallsBelowATiltedFaceLeanWithIt) {
       leaning.points, leaning.on_face, 1e3 * leaning.worst, 1e3 * straight.worst);
 }
 
+// A 30 x 20 x 10 mm block standing flat whose top face slopes down 10° over its last 5 mm at
+// both x ends (a bevel), seen from above on a 0.75 mm lattice with the floor around it. Its end
+// faces are vertical.
+PointCloud BevelledBlockSeenFromAbove() {
+  const double hx = 0.015, hy = 0.010, top = 0.490, bevel = 0.005;
+  const double slope = std::tan(10.0 * std::numbers::pi / 180.0);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -hx; x <= hx + 1e-9; x += 0.00075) {
+    for (double y = -hy; y <= hy + 1e-9; y += 0.00075) {
+      const double run = std::max(0.0, std::abs(x) - (hx - bevel));
+      p.emplace_back(x, y, top + run * slope);  // Lower toward the floor (+z).
+      n.push_back(run > 0.0 ? Eigen::Vector3d(std::copysign(slope, x), 0, -1).normalized()
+                            : Eigen::Vector3d(0, 0, -1));
+    }
+  }
+  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
+  for (int i = 0; i < floor.size(); ++i) {
+    const Eigen::Vector3d q = floor.points.col(i);
+    if (std::abs(q.x()) <= hx + 0.002 && std::abs(q.y()) <= hy + 0.002) continue;
+    p.push_back(q);
+    n.push_back(floor.normals.col(i));
+  }
+  return testing::CloudFrom(p, n);
+}
+
+TEST(SideCompletionTest, WallsBelowABevelAlongTheEdgeStayVertical) {
+  // Read from the 1.5-6 mm behind the edge alone, the face slopes 10°; 6-12 mm back it is flat,
+  // so the walls do not lean (without that far band 288 of them lean, measured by removing it).
+  const PointCloud walls = CompleteOccludedSides(BevelledBlockSeenFromAbove(), Floor(), kOn);
+
+  int ends = 0, tilted = 0;
+  for (int i = 0; i < walls.size(); ++i) {
+    const Eigen::Vector3d q = walls.points.col(i);
+    if (std::abs(q.x()) < 0.013 || std::abs(q.y()) > 0.009) continue;  // End walls, no corners.
+    ++ends;
+    tilted += std::abs(walls.normals.col(i).z()) > std::sin(3.0 * std::numbers::pi / 180.0);
+  }
+  ASSERT_GT(ends, 40);
+  EXPECT_EQ(tilted, 0);
+  std::printf("bevelled block end walls: %d of %d leaning\n", tilted, ends);
+}
+
 // A gear's top face lying flat (10 mm tall) around an 8 mm bore the cameras do not see into:
 // beyond its edge lies nothing for 8 mm, then the far rim at the same height. The wall goes
 // down to the highest level seen within the look-ahead: 4 cells of 2 mm reach the far rim and
