@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "absl/strings/str_format.h"
@@ -108,6 +109,26 @@ absl::Status Validate(const ScenePreparationOptions& o) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "scene.flat_parts.max_beside_higher and edge_support must be in [0, 1], got %g and %g",
         f.max_beside_higher, f.edge_support));
+  }
+  const SideCompletionOptions& w = o.side_completion;
+  if (!(w.cell > 0.0) || !(w.min_step > 0.0) || !(w.spacing > 0.0) || !(w.max_depth >= 0.0) ||
+      w.look_ahead_cells < 1) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "scene.side_completion needs cell, min_step and spacing > 0 m, max_depth >= 0 m and "
+        "look_ahead_cells >= 1, got %g, %g, %g, %g and %d",
+        w.cell, w.min_step, w.spacing, w.max_depth, w.look_ahead_cells));
+  }
+  if (!(w.min_wall_lean >= 0.0) || !(w.max_wall_lean >= 0.0) ||
+      !(w.max_wall_lean < 0.5 * std::numbers::pi) || !(w.lean_band_near >= 0.0) ||
+      !(w.lean_band_far > w.lean_band_near) || w.lean_min_points < 1 ||
+      !(w.min_lean_agreement >= 0.0 && w.min_lean_agreement <= 1.0) ||
+      !(w.max_lean_change >= 0.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "scene.side_completion's wall lean needs min_wall_lean >= 0, 0 <= max_wall_lean < pi/2 "
+        "rad, 0 <= lean_band_near < lean_band_far m, lean_min_points >= 1, min_lean_agreement in "
+        "[0, 1] and max_lean_change >= 0, got %g, %g, %g, %g, %d, %g and %g",
+        w.min_wall_lean, w.max_wall_lean, w.lean_band_near, w.lean_band_far, w.lean_min_points,
+        w.min_lean_agreement, w.max_lean_change));
   }
   if (!(o.bin_sample_spacing > 0.0) || !(o.obstacle_cell > 0.0)) {
     return absl::InvalidArgumentError(

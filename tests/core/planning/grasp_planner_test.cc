@@ -996,6 +996,25 @@ TEST(GraspPlannerTest, BadRankingOptionsAreErrorsNamingTheValue) {
       ::testing::AllOf(::testing::HasSubstr("max_squeeze_angle"), ::testing::HasSubstr("-0.1")));
 }
 
+TEST(GraspPlannerTest, BadSideCompletionOptionsAreErrorsNamingTheValue) {
+  const GraspPlanner planner;
+  PlanRequest zero_cell = ShaftRequest();
+  zero_cell.options.scene.side_completion.cell = 0.0;
+  PlanRequest bad_band = ShaftRequest();
+  bad_band.options.scene.side_completion.lean_band_far = 0.001;  // Inside lean_band_near.
+
+  const auto cell = planner.Plan(DefaultGripper(), DefaultVolume(), zero_cell);
+  const auto band = planner.Plan(DefaultGripper(), DefaultVolume(), bad_band);
+
+  EXPECT_EQ(cell.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(cell.status().message()),
+              ::testing::HasSubstr("scene.side_completion needs cell"));
+  EXPECT_EQ(band.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(std::string(band.status().message()),
+              ::testing::AllOf(::testing::HasSubstr("lean_band_near < lean_band_far"),
+                               ::testing::HasSubstr("0.0015, 0.001")));
+}
+
 TEST(GraspPlannerTest, PadAlignmentLeavesCurvedFingertipsAndRefusesBadTurns) {
   const GraspPlanner planner;
   PlanRequest grooves = ShaftRequest();
