@@ -39,12 +39,25 @@ PointCloud TopView(const TriangleMesh& mesh, const Eigen::Isometry3d& X_CO) {
   return testing::CloudFrom(p, n);
 }
 
+// Appends the floor at z = 0.5 (1.5 mm spacing) except under a 2·half_x × 2·half_y footprint,
+// turned `yaw` about the vertical, and 2 mm around it (the part hides it from the camera).
+void AppendFloorAround(double half_x, double half_y, double yaw, std::vector<Eigen::Vector3d>* p,
+                       std::vector<Eigen::Vector3d>* n) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
+  for (int i = 0; i < floor.size(); ++i) {
+    const Eigen::Vector3d q = R.transpose() * floor.points.col(i);
+    if (std::abs(q.x()) <= half_x + 0.002 && std::abs(q.y()) <= half_y + 0.002) continue;
+    p->push_back(floor.points.col(i));
+    n->push_back(floor.normals.col(i));
+  }
+}
+
 // What a depth camera above sees of a 2·half block turned `yaw` about the vertical on the floor
 // at z = 0.5: its top face on a 0.75 mm lattice out to the edges (a mesh sampler keeps away from
 // them), and the floor around it.
 PointCloud SeenFromAbove(const Eigen::Vector3d& half, double yaw) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
   std::vector<Eigen::Vector3d> p, n;
   const double step = 0.00075;
   for (double x = -half.x(); x <= half.x() + 1e-9; x += step) {
@@ -53,12 +66,7 @@ PointCloud SeenFromAbove(const Eigen::Vector3d& half, double yaw) {
       n.push_back(-Eigen::Vector3d::UnitZ());
     }
   }
-  for (int i = 0; i < floor.size(); ++i) {
-    const Eigen::Vector3d q = R.transpose() * floor.points.col(i);
-    if (std::abs(q.x()) <= half.x() + 0.002 && std::abs(q.y()) <= half.y() + 0.002) continue;
-    p.push_back(floor.points.col(i));
-    n.push_back(floor.normals.col(i));
-  }
+  AppendFloorAround(half.x(), half.y(), yaw, &p, &n);
   return testing::CloudFrom(p, n);
 }
 
@@ -250,13 +258,7 @@ PointCloud HexBarLyingOnAFlat() {
                                         -std::cos(std::numbers::pi / 3.0)));
     }
   }
-  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
-  for (int i = 0; i < floor.size(); ++i) {
-    const Eigen::Vector3d q = floor.points.col(i);
-    if (std::abs(q.x()) <= half_length + 0.002 && std::abs(q.y()) <= corner + 0.002) continue;
-    p.push_back(q);
-    n.push_back(floor.normals.col(i));
-  }
+  AppendFloorAround(half_length, corner, 0.0, &p, &n);
   return VoxelThin(testing::CloudFrom(p, n), 0.0015);
 }
 
@@ -325,13 +327,7 @@ PointCloud SeenFromAbove(const TiltedBlock& b) {
       n.push_back(b.R * Eigen::Vector3d(0, 0, -1));
     }
   }
-  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
-  for (int i = 0; i < floor.size(); ++i) {
-    const Eigen::Vector3d q = floor.points.col(i);
-    if (std::abs(q.x()) <= b.half.x() + 0.002 && std::abs(q.y()) <= b.half.y() + 0.002) continue;
-    p.push_back(q);
-    n.push_back(floor.normals.col(i));
-  }
+  AppendFloorAround(b.half.x(), b.half.y(), 0.0, &p, &n);
   return testing::CloudFrom(p, n);
 }
 
@@ -398,13 +394,7 @@ PointCloud BevelledBlockSeenFromAbove() {
                             : Eigen::Vector3d(0, 0, -1));
     }
   }
-  const PointCloud floor = testing::TableOnly(0.5, 0.0015);
-  for (int i = 0; i < floor.size(); ++i) {
-    const Eigen::Vector3d q = floor.points.col(i);
-    if (std::abs(q.x()) <= hx + 0.002 && std::abs(q.y()) <= hy + 0.002) continue;
-    p.push_back(q);
-    n.push_back(floor.normals.col(i));
-  }
+  AppendFloorAround(hx, hy, 0.0, &p, &n);
   return testing::CloudFrom(p, n);
 }
 
