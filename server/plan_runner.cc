@@ -21,10 +21,10 @@ double Seconds(Clock::time_point from, Clock::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
-absl::Status Within(int value, int limit, const char* field, const char* limit_name) {
-  if (value >= 1 && value <= limit) return absl::OkStatus();
-  return absl::InvalidArgumentError(absl::StrCat(field, " ", value, " is outside [1, ", limit,
-                                                 "] (ServerLimits.", limit_name, ")"));
+absl::Status Within(int value, int lowest, int limit, const char* field, const char* limit_name) {
+  if (value >= lowest && value <= limit) return absl::OkStatus();
+  return absl::InvalidArgumentError(absl::StrCat(field, " ", value, " is outside [", lowest, ", ",
+                                                 limit, "] (ServerLimits.", limit_name, ")"));
 }
 
 // The grippers a request plans with: its tool set, checked against the server's limit, or its
@@ -86,14 +86,12 @@ absl::StatusOr<PreparedTool> PlanRunner::PrepareTool(const std::string& name,
   tool.options = *std::move(options);
   // The limits hold for the options as finally set, whichever field set them.
   FITGRASP_RETURN_IF_ERROR(
-      Within(tool.options.max_grasps, limits_.max_grasps, "max_grasps", "max_grasps"));
+      Within(tool.options.max_grasps, 1, limits_.max_grasps, "max_grasps", "max_grasps"));
   FITGRASP_RETURN_IF_ERROR(
-      Within(tool.options.max_isf_runs, limits_.max_isf_runs, "max_isf_runs", "max_isf_runs"));
-  if (tool.options.short_list_isf_runs > limits_.max_isf_runs) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("short_list_isf_runs ", tool.options.short_list_isf_runs, " is outside [0, ",
-                     limits_.max_isf_runs, "] (ServerLimits.max_isf_runs)"));
-  }
+      Within(tool.options.max_isf_runs, 1, limits_.max_isf_runs, "max_isf_runs", "max_isf_runs"));
+  // 0 (or at most max_isf_runs) plans no short list.
+  FITGRASP_RETURN_IF_ERROR(Within(tool.options.short_list_isf_runs, 0, limits_.max_isf_runs,
+                                  "short_list_isf_runs", "max_isf_runs"));
   if (!(tool.options.time_budget_s > 0.0 &&
         tool.options.time_budget_s <= limits_.max_time_budget_s)) {
     return absl::InvalidArgumentError(absl::StrCat("time_budget_s ", tool.options.time_budget_s,
