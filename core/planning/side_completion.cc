@@ -334,7 +334,8 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
             std::clamp(std::atan(*near_slope), -options.max_wall_lean, options.max_wall_lean));
       }
     }
-    const Eigen::Vector3d out_dir = (out_h - lean * up).normalized();
+    // A wall that does not lean keeps the edge's own normal, bit for bit.
+    const Eigen::Vector3d out_dir = lean == 0.0 ? out_h : (out_h - lean * up).normalized();
     // Down to just above the lower level (a point on it belongs to that level), or max_depth.
     const double bottom =
         options.max_depth > 0.0 ? std::max(e.low, e.high - options.max_depth) : e.low;
