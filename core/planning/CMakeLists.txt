@@ -9,6 +9,7 @@ fitgrasp_add_library(fitgrasp_planning
     flat_parts.cc
     grasp_collision_checker.cc
     grasp_planner.cc
+    hidden_half.cc
     planner_overrides.cc
     kmeans.cc
     mesh_volume.cc

@@ -85,6 +85,26 @@ absl::StatusOr<GripperCollisionVolume> GripperCollisionVolume::Create(const Grip
   return v;
 }
 
+CollisionVerdict CheckFingersAgainst(const GripperCollisionVolume& gripper,
+                                     const Eigen::Matrix3Xd& points_G, double width,
+                                     double allowance, int needed, const std::string& phase) {
+  const GripperModel& model = gripper.gripper();
+  needed = std::max(1, needed);
+  for (const GripperCollisionVolume::Part& part : gripper.parts()) {
+    if (part.finger < 0) continue;
+    const Eigen::Vector3d dy(0, model.FingerOffset(part.finger, width).translation().y(), 0);
+    const AlignedBox& box = part.volume.bounds();
+    int count = 0;
+    for (Eigen::Index i = 0; i < points_G.cols(); ++i) {
+      const Eigen::Vector3d p = points_G.col(i) - dy;
+      if (!box.Contains(p) || !part.volume.Contains(p)) continue;
+      if (part.contact != nullptr && ContactDistance(*part.contact, p) <= allowance) continue;
+      if (++count >= needed) return {false, part.name, phase, static_cast<int>(i)};
+    }
+  }
+  return {};
+}
+
 SceneCollisionChecker::SceneCollisionChecker(const Eigen::Matrix3Xd& points_C, double cell)
     : points_(points_C), cell_(cell) {
   bounds_ = BoundingBox(points_);

@@ -72,6 +72,13 @@ class GripperCollisionVolume {
   std::shared_ptr<const GripperCollisionModel> solids_;  // Shared by copies (immutable).
 };
 
+/// The finger bodies at jaw `width` against obstacle points given in G (a modelled hidden
+/// side, say): the first finger holding `needed` of them that lie farther than `allowance` from
+/// its contact faces. The verdict names `phase`.
+CollisionVerdict CheckFingersAgainst(const GripperCollisionVolume& gripper,
+                                     const Eigen::Matrix3Xd& points_G, double width,
+                                     double allowance, int needed, const std::string& phase);
+
 /// Obstacle points (scene cloud plus sampled bin surfaces) in the scene frame C, bucketed on a
 /// dense grid once per request; thread-safe queries.
 class SceneCollisionChecker {

@@ -182,6 +182,16 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
     e.regret = Regret(fit_term, true, false);
     return e;
   }
+  if (o.hidden_half.enabled) {
+    const CollisionVerdict hidden =
+        CheckHiddenHalf(collision, scene, fit->X_CG, fit->width, o.hidden_half);
+    if (!hidden.collision_free) {
+      g.collision_free = false;
+      e.reason = absl::StrCat("collision:", hidden.phase, ":", hidden.part);
+      e.regret = Regret(fit_term, true, false);
+      return e;
+    }
+  }
   if (const BinCollisionChecker* bin = scene.bin_solids(); bin != nullptr) {
     const CollisionVerdict hit = bin->Check(collision.solids(), fit->X_CG, fit->width,
                                             g.pregrasp_width, collision_options.approach_distance);
@@ -508,6 +518,7 @@ absl::Status Validate(const PlannerOptions& o) {
   if (!(o.collision.approach_margin >= 0.0))
     return absl::InvalidArgumentError(absl::StrCat("collision.approach_margin must be >= 0 m, got ",
                                                    o.collision.approach_margin));
+  if (absl::Status s = Validate(o.hidden_half); !s.ok()) return s;
   if (o.batch_size < 1 || o.batch_size > 256) {
     return absl::InvalidArgumentError(
         absl::StrCat("batch_size must be in [1, 256], got ", o.batch_size));

@@ -21,6 +21,7 @@
 #include "core/planning/explorer.h"
 #include "core/planning/grasp_candidate.h"
 #include "core/planning/grasp_collision_checker.h"
+#include "core/planning/hidden_half.h"
 #include "core/planning/pad_alignment.h"
 #include "core/planning/planning_scene.h"
 
@@ -188,6 +189,14 @@ struct PlannerOptions {
   /// down: on simulated bins (camera 11° off vertical) tilted grasps put the opened downhill
   /// finger into the floor.
   bool approach_from_support = true;
+  /// Past the paper: the finger bodies are also tested against the hidden lower half of a round
+  /// (or symmetric) part, mirrored from its visible top about the axis of a circle fitted between
+  /// the fingers (CheckHiddenHalf; reason `collision:hidden:<finger>`). Off by default;
+  /// grippers/default turns it on: its grooves' tips closed into a pipe coupling's hidden collars
+  /// (ten-gripper tool set, middle drops, plan seeds 1-3: 4248 -> 4261 of 4623 grasps passing,
+  /// docs/planner.md). On every external gripper it gave 4251 of 4615: the pin grooves lost
+  /// grasps that pass on the flanged bushing and the M12 bolt.
+  HiddenHalfOptions hidden_half = {};
   BaselineExplorerOptions explorer = {};
   IsfOptions isf = {};
   CollisionCheckOptions collision = {};
