@@ -191,11 +191,8 @@ struct PlannerOptions {
   bool approach_from_support = true;
   /// Past the paper: the finger bodies are also tested against the hidden lower half of a round
   /// (or symmetric) part, mirrored from its visible top about the axis of a circle fitted between
-  /// the fingers (CheckHiddenHalf; reason `collision:hidden:<finger>`). Off by default;
-  /// grippers/default turns it on: its grooves' tips closed into a pipe coupling's hidden collars
-  /// (ten-gripper tool set, middle drops, plan seeds 1-3: 4248 -> 4261 of 4623 grasps passing,
-  /// docs/planner.md). On every external gripper it gave 4251 of 4615: the pin grooves lost
-  /// grasps that pass on the flanged bushing and the M12 bolt.
+  /// the fingers (CheckHiddenHalf; reason `collision:hidden:<finger>`). Off by default: it
+  /// helps a collared pipe coupling and costs stepped shafts (HiddenHalfOptions::enabled).
   HiddenHalfOptions hidden_half = {};
   BaselineExplorerOptions explorer = {};
   IsfOptions isf = {};

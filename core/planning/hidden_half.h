@@ -13,8 +13,11 @@ namespace fitgrasp {
 
 /// Options of CheckHiddenHalf.
 struct HiddenHalfOptions {
-  /// Off by default; grippers/default turns it on (`hidden_half: 1` in its planner section, or
-  /// `fitgrasp plan --set hidden_half=1`).
+  /// Off by default, and no shipped gripper turns it on (`fitgrasp plan --set hidden_half=1`,
+  /// or `hidden_half: 1` in a gripper's planner section). The default grooves in the ten-gripper
+  /// tool set, middle drops, plan seeds 1-3: 4248 -> 4261 of 4623 passing (the pipe coupling 84
+  /// -> 98 of 120); but the default gripper alone on its own eight parts: 837 of 932 -> 819 of
+  /// 926 (stepped shafts and the round tube), docs/planner.md, thirty-seventh entry.
   bool enabled = false;
   /// The circle is fitted to at least this many measured points between the fingers.
   int min_points = 30;

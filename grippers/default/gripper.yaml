@@ -41,4 +41,3 @@ collision:
 planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
   align_to_shaft_axis: 1    # turn fits onto the shaft's axis as the cloud shows it: 20 mm shaft 22 -> 30 of 30 passing (docs/planner.md)
   seat_fingers: 1           # stop each groove where it touches: hex bar 20 -> 29 of 30 passing over plan seeds 1-3 (docs/planner.md)
-  hidden_half: 1            # test the tips against a round part's mirrored underside: pipe coupling 84 -> 98 of 120 passing (docs/planner.md)
