@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/planning/grasp_planner.h"
 #include "tests/testing/collision_volume.h"
 #include "tests/testing/synthetic.h"
 
@@ -125,6 +126,42 @@ TEST_F(HiddenHalfTest, FingersReachingOverACollarCollide) {
 
 TEST_F(HiddenHalfTest, OffByDefault) {
   EXPECT_TRUE(CheckHiddenHalf(DefaultVolume(), scene_, GraspAt(0.005), kWidth, {}).collision_free);
+}
+
+TEST_F(HiddenHalfTest, ThePlannerKeepsOnlyGraspsTheHiddenHalfPasses) {
+  // Strict (no contact allowance), so that some of the plain plan's grasps on the coupling fail
+  // it: the test then shows the planner applies the check.
+  const HiddenHalfOptions strict = {.enabled = true, .contact_allowance = 0.0};
+  PlanRequest request;
+  request.cloud = CouplingOnTable();
+  request.seed = 3;
+  request.options.max_grasps = 10;
+  request.options.time_budget_s = 30.0;
+  request.options.seat_fingers = true;  // As grippers/default.
+  const GraspPlanner planner;
+  const auto plain = planner.Plan(testing::DefaultGripper(), DefaultVolume(), request);
+  request.options.hidden_half = strict;
+  const auto checked = planner.Plan(testing::DefaultGripper(), DefaultVolume(), request);
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  ASSERT_TRUE(checked.ok()) << checked.status();
+
+  auto failing = [&](const PlanResult& r) {
+    int n = 0;
+    for (const GraspCandidate& g : r.grasps) {
+      n += CheckHiddenHalf(DefaultVolume(), scene_, g.X_CG, g.width, strict).collision_free ? 0 : 1;
+    }
+    return n;
+  };
+  int hidden_rejections = 0;
+  for (const auto& [reason, count] : checked->rejections) {
+    if (reason.rfind("collision:hidden:", 0) == 0) hidden_rejections += count;
+  }
+  std::printf("plain: %zu grasps, %d failing the hidden half; checked: %zu grasps, %d rejected\n",
+              plain->grasps.size(), failing(*plain), checked->grasps.size(), hidden_rejections);
+  EXPECT_GT(failing(*plain), 0);
+  EXPECT_EQ(failing(*checked), 0);
+  EXPECT_GT(hidden_rejections, 0);
+  EXPECT_FALSE(checked->grasps.empty());
 }
 
 TEST(HiddenHalfBoxTest, AFlatTopHasNoRoundSection) {
