@@ -10,6 +10,8 @@
 
 #include <Eigen/Dense>
 
+#include "core/geometry/circle_fit.h"
+
 namespace fitgrasp {
 
 std::optional<Eigen::Vector3d> BoreCentre(const ScenePyramid& scene, const Eigen::Isometry3d& X_CG,
@@ -38,19 +40,9 @@ std::optional<Eigen::Vector3d> BoreCentre(const ScenePyramid& scene, const Eigen
     return std::abs(q.x()) >= cos_chord * q.norm();
   });
   if (2 * near_chord < options.min_points) return std::nullopt;
-  // x² + y² + D x + E y + F = 0 in least squares (Kåsa's circle fit).
-  Eigen::MatrixX3d A(wall.size(), 3);
-  Eigen::VectorXd b(wall.size());
-  for (size_t i = 0; i < wall.size(); ++i) {
-    A.row(static_cast<Eigen::Index>(i)) << wall[i].x(), wall[i].y(), 1.0;
-    b(static_cast<Eigen::Index>(i)) = -wall[i].squaredNorm();
-  }
-  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
-  const Eigen::Vector2d centre(-0.5 * c(0), -0.5 * c(1));
-  const double r2 = centre.squaredNorm() - c(2);
-  if (!(r2 > 0.0) || std::abs(std::sqrt(r2) - radius) > options.max_radius_error) {
-    return std::nullopt;
-  }
+  const std::optional<Circle2d> circle = FitCircleAlgebraic(wall);
+  if (!circle || std::abs(circle->radius - radius) > options.max_radius_error) return std::nullopt;
+  const Eigen::Vector2d& centre = circle->centre;
   // Along the jaw (y_G) the two blades touching opposite walls already centre the grasp; the
   // circle only says how far along the chord (x_G) the axis lies.
   return X_CG * Eigen::Vector3d(centre.x(), 0.0, 0.0);

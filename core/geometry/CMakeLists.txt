@@ -3,6 +3,7 @@
 # this library does not compile PCL headers.
 fitgrasp_add_library(fitgrasp_geometry
   SOURCES
+    circle_fit.cc
     cloud_io.cc
     cloud_validation.cc
     mesh_io.cc

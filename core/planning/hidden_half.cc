@@ -8,33 +8,13 @@
 #include "absl/strings/str_cat.h"
 #include <Eigen/Dense>
 
+#include "core/geometry/circle_fit.h"
+
 namespace fitgrasp {
 namespace {
 
-struct Circle {
-  Eigen::Vector2d centre;
-  double radius;
-};
-
-// Kåsa's algebraic fit: y² + z² + D y + E z + F = 0 in least squares.
-std::optional<Circle> AlgebraicCircle(const std::vector<Eigen::Vector2d>& q) {
-  if (q.size() < 3) return std::nullopt;
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(q.size()), 3);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(q.size()));
-  for (size_t i = 0; i < q.size(); ++i) {
-    const auto r = static_cast<Eigen::Index>(i);
-    A.row(r) << q[i].x(), q[i].y(), 1.0;
-    b(r) = -q[i].squaredNorm();
-  }
-  const Eigen::Vector3d s = A.colPivHouseholderQr().solve(b);
-  const Eigen::Vector2d c(-0.5 * s(0), -0.5 * s(1));
-  const double r2 = c.squaredNorm() - s(2);
-  if (!std::isfinite(r2) || r2 <= 0.0) return std::nullopt;
-  return Circle{c, std::sqrt(r2)};
-}
-
-// Gauss-Newton on the geometric distances |q - c| - r, from `start`.
-Circle GeometricCircle(const std::vector<Eigen::Vector2d>& q, Circle c) {
+// Gauss-Newton on the geometric distances |q - c| - r, from `c`.
+Circle2d GeometricCircle(const std::vector<Eigen::Vector2d>& q, Circle2d c) {
   for (int iteration = 0; iteration < 10; ++iteration) {
     Eigen::Matrix3d JtJ = Eigen::Matrix3d::Zero();
     Eigen::Vector3d Jtr = Eigen::Vector3d::Zero();
@@ -56,7 +36,7 @@ Circle GeometricCircle(const std::vector<Eigen::Vector2d>& q, Circle c) {
   return c;
 }
 
-double Rms(const std::vector<Eigen::Vector2d>& q, const Circle& c) {
+double Rms(const std::vector<Eigen::Vector2d>& q, const Circle2d& c) {
   double sum = 0.0;
   for (const Eigen::Vector2d& p : q) sum += std::pow((p - c.centre).norm() - c.radius, 2);
   return q.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(q.size()));
@@ -92,7 +72,7 @@ std::optional<RoundSection> FitRoundSection(const Eigen::Matrix3Xd& points_G) {
   std::vector<Eigen::Vector2d> q;
   q.reserve(static_cast<size_t>(points_G.cols()));
   for (Eigen::Index i = 0; i < points_G.cols(); ++i) q.emplace_back(points_G(1, i), points_G(2, i));
-  std::optional<Circle> c = AlgebraicCircle(q);
+  std::optional<Circle2d> c = FitCircleAlgebraic(q);
   if (!c) return std::nullopt;
   *c = GeometricCircle(q, *c);
   // Two rounds of trimming: points off the circle by more than 3 RMS (flying pixels, a
