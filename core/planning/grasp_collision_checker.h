@@ -28,7 +28,7 @@ struct CollisionCheckOptions {
   /// flying pixels (sensor outliers) do not veto a grasp.
   int min_points = 3;
   /// Scene points this close to a contact face are contact, not collision, metres: the larger of
-  /// this and the gripper's contact_allowance (the planner raises it to 3x the fit's residual on
+  /// this and the gripper's contact_allowance (the planner raises it to 5x the fit's residual on
   /// noisy clouds).
   double contact_allowance = 0.0;
   /// CheckApproach sweeps the gripper shifted by this much either way across the approach (along

@@ -188,6 +188,8 @@ const std::vector<Entry>& Entries() {
                     "smallest height drop below an edge that gets a virtual wall, m"),
       FITGRASP_REAL("side_completion_spacing", scene.side_completion.spacing, 0.0002, 0.01,
                     "spacing of the virtual points down a wall, m"),
+      FITGRASP_REAL("side_completion_edge_offset", scene.side_completion.edge_offset, 0.0, 0.005,
+                    "virtual walls stand this far out of the last point seen on their face, m"),
       FITGRASP_INT("side_completion_look_ahead", scene.side_completion.look_ahead_cells, 1, 20,
                    "cells beyond an edge whose highest level a virtual wall goes down to"),
       FITGRASP_REAL("side_completion_end_tilt", scene.side_completion.max_end_edge_tilt, 0.0,

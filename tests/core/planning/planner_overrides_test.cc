@@ -15,11 +15,13 @@ TEST(PlannerOverridesTest, SetsTheNamedFieldsIncludingNestedOnes) {
   ASSERT_TRUE(ApplyPlannerOverride("clusters", 9, &options).ok());
   ASSERT_TRUE(ApplyPlannerOverride("approach_distance=0.15", &options).ok());
   ASSERT_TRUE(ApplyPlannerOverride("align_free_rotation=0", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("side_completion_edge_offset=0.00075", &options).ok());
 
   EXPECT_EQ(options.max_grasps, 25);
   EXPECT_EQ(options.explorer.clusters, 9);
   EXPECT_DOUBLE_EQ(options.collision.approach_distance, 0.15);
   EXPECT_FALSE(options.align_free_rotation);
+  EXPECT_DOUBLE_EQ(options.scene.side_completion.edge_offset, 0.00075);
 }
 
 TEST(PlannerOverridesTest, GripperDefaultsApplyInOrderAndNameTheFileOnError) {
