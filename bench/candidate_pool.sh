@@ -13,8 +13,8 @@
 # which reproduces the shipped plans, and scores other rankings and an oracle on the same
 # candidates (docs/planner.md, thirty-eighth Measured entry). The scenes are those of
 # bench/single_object_eval.sh with the same SCENE_SEED (made anew when scene.json names another).
-# About 8 s a part and plan seed on 2 cores with --time-budget 10: the default grid (480 part
-# plans) takes about an hour.
+# With --time-budget 10 on 2 cores a part and plan seed took 8 s beside a build and 10.5 s with
+# two runs sharing the cores (2026-12-25): at 8 s the default grid's 480 part plans take an hour.
 set -euo pipefail
 build="${1:-build}"
 out="${2:-/tmp/fitgrasp-pool}"
@@ -22,6 +22,7 @@ shift $(( $# >= 2 ? 2 : $# )) || true
 [ "${1:-}" = "--" ] && shift
 extra=("$@")
 root="$(cd "$(dirname "$0")/.." && pwd)"
+source "$root/bench/part_scene.sh"
 sim="$build/tools/fitgrasp-sim"
 plan="$build/tools/fitgrasp"
 eval="$build/tools/fitgrasp-eval"
@@ -47,11 +48,7 @@ for s in $scene_seeds; do
   done_parts=0
   for id in $ids; do
     dir="$out/s$s/$id"
-    made_with="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$dir/scene.json" 2>/dev/null || true)"
-    if [ "$made_with" != "$s" ]; then
-      rm -rf "$dir"
-      "$sim" --out "$dir" --ids "$id" --objects 1 --seed "$s" --quiet
-    fi
+    part_scene "$sim" "$dir" "$id" "$s"
     for p in $plan_seeds; do
       for kind in plan pool; do
         file="$dir/${kind}_p$p.jsonl"

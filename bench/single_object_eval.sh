@@ -30,6 +30,7 @@ eval="$build/tools/fitgrasp-eval"
 mkdir -p "$out"
 # PARTS="id1 id2 ..." restricts the run to those library parts.
 root="$(cd "$(dirname "$0")/.." && pwd)"
+source "$root/bench/part_scene.sh"
 scene_seed="${SCENE_SEED:-11}"
 library="$("$sim" --list-objects --json)"
 ids="${PARTS:-$(python3 -c 'import json,sys; print(" ".join(json.loads(l)["id"] for l in sys.stdin if l.strip()))' <<< "$library")}"
@@ -37,11 +38,7 @@ total_parts=0; parts_ok=0; total_grasps=0; total_pass=0; with_grasps=0; top_tota
 printf '%-28s %-9s %7s %7s %5s %9s %7s\n' part gripper planned passed top1 plan_ms wall_mm
 for id in $ids; do
   dir="$out/$id"
-  made_with="$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["seed"])' "$dir/scene.json" 2>/dev/null || true)"
-  if [ "$made_with" != "$scene_seed" ]; then
-    rm -rf "$dir"
-    "$sim" --out "$dir" --ids "$id" --objects 1 --seed "$scene_seed" --quiet
-  fi
+  part_scene "$sim" "$dir" "$id" "$scene_seed"
   if [ -n "${TOOLSET:-}" ]; then
     gripper=default,flat_pad,thin_pad,narrow_pad,bore,small_bore,washer,pin,plate,bar
   else

@@ -16,8 +16,9 @@ PACKAGES=(
   libopencv-dev libpng-dev
   libspdlog-dev libfmt-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libabsl-dev
   prometheus-cpp-dev
-  # tests and benchmarks (python3: bench/single_object_eval.sh, bench/drop_grid.sh and
-  # bench/clutter_eval.sh read the tools' JSON lines with it)
+  # tests and benchmarks (python3: bench/single_object_eval.sh, bench/drop_grid.sh,
+  # bench/clutter_eval.sh and bench/candidate_pool.sh read the tools' JSON lines with it, and
+  # bench/rank_pool.py is Python, standard library only)
   libgtest-dev libgmock-dev googletest libbenchmark-dev python3
 )
 
