@@ -275,7 +275,11 @@ PointCloud CompleteOccludedSides(const PointCloud& cloud, const PlaneFit& plane,
   for (const Boundary& e : boundary) {
     // A long straight edge gets its direction from its whole length; a short or curved one
     // from the points next to it.
-    std::optional<Line> line = fit_line(e, options.long_edge_fit_radius);
+    std::optional<Line> line;
+    if (options.longest_edge_fit_radius > options.long_edge_fit_radius) {
+      line = fit_line(e, options.longest_edge_fit_radius);
+    }
+    if (!line) line = fit_line(e, options.long_edge_fit_radius);
     const bool long_line = line.has_value();
     if (!line) line = fit_line(e, options.edge_fit_radius);
     const Eigen::Vector2d normal = line ? line->normal : e.out;

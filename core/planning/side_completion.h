@@ -54,20 +54,29 @@ struct SideCompletionOptions {
   /// jittery points next to it (on a square tube 337 of 1300 side-wall points were more than 10°
   /// off, 48 with it).
   double long_edge_fit_radius = 0.010;
+  /// ... or within this radius, tried before long_edge_fit_radius when larger, metres (0 = off).
+  /// Off by default. 30 mm cuts the walls' turn on a thin wall's ragged edges from 2.5° to 0.9°
+  /// on average (unit test), and on the tuning drops (tool set, scene seeds 11 / 14 / 15 / 17,
+  /// plan seeds 1-3) it gave 4282 of 4618 grasps passing instead of 4248 of 4623, the target on
+  /// all 12 runs instead of 10. But beside a wall (seeds 12 / 13 / 16) 2400 of 2700 instead of
+  /// 2441 of 2755, with 235 part plans of >= 10 grasps instead of 244, and on two fresh middle
+  /// drops (seeds 20 / 22, plan seed 1) 664 of 766 against 660 (docs/planner.md, thirty-ninth
+  /// entry).
+  double longest_edge_fit_radius = 0.0;
   double max_line_rms = 0.0006;  ///< Metres.
   /// ... moved out by this much, metres: the last point seen on a top face lies about half a
   /// sample spacing inside its edge.
   double edge_offset = 0.0005;
   /// A wall stands square to the face it hangs from. Where a long straight edge (its line fitted
-  /// within long_edge_fit_radius) ends a face tilted by t across it, the wall leans in by tan(t)
-  /// per metre of drop (out where t < 0), t clamped to ±max_wall_lean; 0 = walls always straight
-  /// down. t is the median slope toward the cliff of the face's normals between lean_band_near
-  /// and lean_band_far behind the edge, taken when |t| >= min_wall_lean, at least
-  /// lean_min_points say it, min_lean_agreement of them lean its way (a face tilted less than its
-  /// normals' noise splits about evenly), and the face keeps that slope, within max_lean_change,
-  /// from lean_band_far to twice that (a pitched part, not a bevel along its edge: a chamfered
-  /// nut's sides stand vertical). A bushing lying pitched 12° had its vertical end wall stand up
-  /// to 3.7 mm outside its end face at the bottom (docs/planner.md, thirty-sixth entry).
+  /// within long_edge_fit_radius or longest_edge_fit_radius) ends a face tilted by t across it, the
+  /// wall leans in by tan(t) per metre of drop (out where t < 0), t clamped to ±max_wall_lean;
+  /// 0 = walls always straight down. t is the median slope toward the cliff of the face's normals
+  /// between lean_band_near and lean_band_far behind the edge, taken when |t| >= min_wall_lean, at
+  /// least lean_min_points say it, min_lean_agreement of them lean its way (a face tilted less than
+  /// its normals' noise splits about evenly), and the face keeps that slope, within
+  /// max_lean_change, from lean_band_far to twice that (a pitched part, not a bevel along its edge:
+  /// a chamfered nut's sides stand vertical). A bushing lying pitched 12° had its vertical end wall
+  /// stand up to 3.7 mm outside its end face at the bottom (docs/planner.md, thirty-sixth entry).
   double min_wall_lean = 0.08726646259971647;  // 5°
   double max_wall_lean = 0.5235987755982988;   // 30°
   double lean_band_near = 0.0015;              ///< Metres.

@@ -16,12 +16,18 @@ TEST(PlannerOverridesTest, SetsTheNamedFieldsIncludingNestedOnes) {
   ASSERT_TRUE(ApplyPlannerOverride("approach_distance=0.15", &options).ok());
   ASSERT_TRUE(ApplyPlannerOverride("align_free_rotation=0", &options).ok());
   ASSERT_TRUE(ApplyPlannerOverride("side_completion_edge_offset=0.00075", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("side_completion_longest_edge_radius=0.03", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("side_completion_long_edge_radius=0.012", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("side_completion_max_line_rms=0.0005", &options).ok());
 
   EXPECT_EQ(options.max_grasps, 25);
   EXPECT_EQ(options.explorer.clusters, 9);
   EXPECT_DOUBLE_EQ(options.collision.approach_distance, 0.15);
   EXPECT_FALSE(options.align_free_rotation);
   EXPECT_DOUBLE_EQ(options.scene.side_completion.edge_offset, 0.00075);
+  EXPECT_DOUBLE_EQ(options.scene.side_completion.longest_edge_fit_radius, 0.03);
+  EXPECT_DOUBLE_EQ(options.scene.side_completion.long_edge_fit_radius, 0.012);
+  EXPECT_DOUBLE_EQ(options.scene.side_completion.max_line_rms, 0.0005);
 }
 
 TEST(PlannerOverridesTest, GripperDefaultsApplyInOrderAndNameTheFileOnError) {

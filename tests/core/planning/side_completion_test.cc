@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -145,6 +146,73 @@ TEST(SideCompletionTest, SlantedFacesGetWallsOnTheirPlanesWithTheirNormals) {
   // within 1 mm of their face and within 10° of its normal.
   EXPECT_GT(on_plane, 0.9 * on_face);
   EXPECT_GT(aligned, 0.9 * on_face);
+}
+
+// What a camera above sees of a wall 24 mm long (x) and 5 mm thick (y), standing 30 mm tall on
+// the floor at z = 0.5 and turned `yaw`: its top face on a 0.75 mm lattice whose long edges are
+// ragged (the sensor's dropouts at depth edges: within 1.5 mm of them 6 in 10 points are lost,
+// seeded), and the floor around it.
+PointCloud ThinWallWithRaggedEdges(double yaw) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double half_x = 0.012, half_y = 0.0025;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  std::vector<Eigen::Vector3d> p, n;
+  for (double x = -half_x; x <= half_x + 1e-9; x += 0.00075) {
+    for (double y = -half_y; y <= half_y + 1e-9; y += 0.00075) {
+      const bool near_long_edge = std::abs(y) > half_y - 0.0015;
+      if (near_long_edge && uniform(random) < 0.6) continue;
+      p.push_back(R * Eigen::Vector3d(x, y, 0) + Eigen::Vector3d(0, 0, 0.47));
+      n.push_back(-Eigen::Vector3d::UnitZ());
+    }
+  }
+  AppendFloorAround(half_x, half_y, yaw, &p, &n);
+  return testing::CloudFrom(p, n);
+}
+
+// The largest and the mean turn of the walls on the wall's two long sides (away from its ends)
+// from the sides' normals, radians.
+std::pair<double, double> LongSideWallTurn(const PointCloud& walls, double yaw) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  double largest = 0.0, sum = 0.0;
+  int count = 0;
+  for (int i = 0; i < walls.size(); ++i) {
+    const Eigen::Vector3d p_O = R.transpose() * walls.points.col(i);
+    const Eigen::Vector3d n_O = R.transpose() * walls.normals.col(i);
+    if (std::abs(p_O.x()) > 0.012 - 0.003 || std::abs(n_O.y()) < 0.7) continue;  // Ends.
+    const double turn = std::acos(std::min(1.0, std::abs(n_O.y())));
+    largest = std::max(largest, turn);
+    sum += turn;
+    ++count;
+  }
+  EXPECT_GT(count, 50);
+  return {largest, sum / std::max(1, count)};
+}
+
+TEST(SideCompletionTest, WallsAlongAThinWallsRaggedEdgesTakeTheEdgesWholeLength) {
+  // Thin-pad grippers close across such a wall (an L-profile's leg standing up): pads turned
+  // 1.5-2.3° off its sides touch them at opposite ends and do not hold it, and 10 mm of a ragged
+  // edge does not give its direction that well (mean 2.5° off here). Fitted over 30 mm first,
+  // the walls are within 1° of their sides on average (0.9°).
+  const double yaw = 0.35;
+  const PointCloud cloud = ThinWallWithRaggedEdges(yaw);
+  SideCompletionOptions shorter = kOn;
+  shorter.longest_edge_fit_radius = 0.0;
+  SideCompletionOptions longer = kOn;
+  longer.longest_edge_fit_radius = 0.030;
+
+  const auto [largest_short, mean_short] =
+      LongSideWallTurn(CompleteOccludedSides(cloud, Floor(), shorter), yaw);
+  const auto [largest_long, mean_long] =
+      LongSideWallTurn(CompleteOccludedSides(cloud, Floor(), longer), yaw);
+
+  const double degree = std::numbers::pi / 180.0;
+  std::printf("long sides: largest %.2f°, mean %.2f° (10 mm); %.2f°, %.2f° (30 mm)\n",
+              largest_short / degree, mean_short / degree, largest_long / degree,
+              mean_long / degree);
+  EXPECT_LT(mean_long, 1.0 * degree);
+  EXPECT_LT(mean_long, 0.5 * mean_short);
+  EXPECT_LT(largest_long, largest_short);
 }
 
 // Only the top face of a block (what a bin's region holds once cut above its floor): every edge
