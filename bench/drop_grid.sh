@@ -3,7 +3,10 @@
 #   bench/drop_grid.sh [BUILD_DIR] [OUT_DIR] [-- extra fitgrasp plan options]
 # Runs bench/single_object_eval.sh once per (scene seed, plan seed): SCENE_SEEDS (default
 # "11 14 15 17", the drops near the bin's middle; 12, 13 and 16 lie beside a wall or toward a
-# corner) times PLAN_SEEDS (default "1 2 3"). TOOLSET=1 and GRIPPER=PATH pass through. Each
+# corner) times PLAN_SEEDS (default "1 2 3"). SCENE_SEEDS="20 22" are two more middle drops
+# (parts 67-99 mm from the walls) that no planner setting was tuned on: the default grid's
+# drops were, over many changes, so check a change on these before keeping it
+# (docs/planner.md, thirty-ninth Measured entry). TOOLSET=1 and GRIPPER=PATH pass through. Each
 # run's table goes to OUT_DIR/sS_pP.txt; the scenes are made once per scene seed (OUT_DIR/sS).
 # Prints one line per run (parts with >= 10 grasps of 40, grasps passing fitgrasp-eval, the
 # top-ranked grasp passing, whether the target holds: >= 90 % of the parts with >= 10
