@@ -14,10 +14,8 @@ passing grasps that ranking by the fit alone does not pick (docs/planner.md, thi
 thirty-ninth Measured entries). Standard library only.
 """
 import collections
-import glob
 import math
 import os
-import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -34,22 +32,6 @@ def terms(g):
     return [rms, rms * rms, g["coverage"], g["normal_error"], g["virtual_support"],
             float(g["clear_approach"]), float(g.get("family_tilt", 0.0) != 0.0),
             float(g.get("family_slide", 0.0) != 0.0), math.log1p(g["seed_index"])]
-
-
-def load(out_dir):
-    """(run, shipped plan, merged candidates) per part plan of a candidate_pool.sh directory."""
-    pattern = re.compile(r"s(\d+)/([^/]+)/plan_p(\d+)\.jsonl$")
-    plans = []
-    for plan_file in sorted(glob.glob(os.path.join(out_dir, "s*", "*", "plan_p*.jsonl"))):
-        m = pattern.search(plan_file)
-        if not m or plan_file.endswith(".eval.jsonl"):
-            continue
-        shipped = rank_pool.grasps_with_verdicts(plan_file)
-        pool = rank_pool.grasps_with_verdicts(plan_file.replace("/plan_p", "/pool_p"))
-        plans.append(((int(m.group(1)), int(m.group(3))), shipped, rank_pool.first_per_tool(pool)))
-    if not plans:
-        sys.exit(f"learned_rank: no plan_p*.jsonl under {out_dir} (run bench/candidate_pool.sh)")
-    return plans
 
 
 def solve(a, b):
@@ -95,19 +77,20 @@ def fit(rows, labels):
     return mean, sd, w
 
 
-def score(plans, key):
+def runs_of(plans, key):
     runs = collections.defaultdict(lambda: [0, 0, 0])
     for run, shipped, candidates in plans:
-        chosen = sorted(candidates, key=key)[:10] if len(candidates) >= 10 else shipped
+        grasps = rank_pool.chosen(shipped, candidates, key)
         r = runs[run]
-        r[0] += len(chosen) >= 10
-        r[1] += sum(g["ok"] for g in chosen)
-        r[2] += len(chosen)
+        r[0] += len(grasps) >= rank_pool.MAX_GRASPS
+        r[1] += sum(g["ok"] for g in grasps)
+        r[2] += len(grasps)
     return runs
 
 
 def main(train_dir, test_dir):
-    train = load(train_dir)
+    train = rank_pool.part_plans(train_dir)
+    test = rank_pool.part_plans(test_dir)
     rows = [terms(g) for _, _, candidates in train for g in candidates]
     labels = [1.0 if g["ok"] else 0.0 for _, _, candidates in train for g in candidates]
     mean, sd, w = fit(rows, labels)
@@ -119,7 +102,6 @@ def main(train_dir, test_dir):
         x = terms(g)
         return -sum(wj * (xj - m) / s for wj, xj, m, s in zip(w, x, mean, sd))
 
-    test = load(test_dir)
     n_parts = len(test) // max(len({run for run, _, _ in test}), 1)
     rankings = {
         "shipped order": lambda g: (not g["clear_approach"], -g["score"]),
@@ -128,10 +110,8 @@ def main(train_dir, test_dir):
         "oracle": lambda g: (not g["ok"], not g["clear_approach"], -g["score"]),
     }
     for name, key in rankings.items():
-        runs = score(test, key)
-        ok = sum(r[1] for r in runs.values())
-        total = sum(r[2] for r in runs.values())
-        held = sum(r[0] >= 0.9 * n_parts and r[1] >= 0.9 * r[2] for r in runs.values())
+        runs = runs_of(test, key)
+        ok, total, held = rank_pool.tally(runs, n_parts)
         per_run = " ".join(f"s{s}p{p} {r[0]} {100 * r[1] / max(r[2], 1):.1f} %"
                            for (s, p), r in sorted(runs.items()))
         print(f"{name:>14}: {ok} / {total} passing ({100 * ok / max(total, 1):.2f} %), target on "

@@ -64,27 +64,50 @@ RANKINGS = {
 }
 
 
-def main(out_dir):
-    runs = collections.defaultdict(lambda: collections.defaultdict(lambda: [0, 0, 0]))
-    mismatches = 0
+def part_plans(out_dir):
+    """(run, shipped plan, merged pool candidates) per part plan under a candidate_pool.sh
+    directory; run is (scene seed, plan seed)."""
     pattern = re.compile(r"s(\d+)/([^/]+)/plan_p(\d+)\.jsonl$")
     plan_files = sorted(glob.glob(os.path.join(out_dir, "s*", "*", "plan_p*.jsonl")))
     plan_files = [f for f in plan_files if not f.endswith(".eval.jsonl")]
     if not plan_files:
-        sys.exit(f"rank_pool: no plan_p*.jsonl under {out_dir} (run bench/candidate_pool.sh)")
+        sys.exit(f"{os.path.basename(sys.argv[0])}: no plan_p*.jsonl under {out_dir} "
+                 "(run bench/candidate_pool.sh)")
+    plans = []
     for plan_file in plan_files:
         m = pattern.search(plan_file)
         if not m:
             continue
-        run = (int(m.group(1)), int(m.group(3)))
-        shipped = grasps_with_verdicts(plan_file)
         pool_file = plan_file.replace("/plan_p", "/pool_p")
         if not os.path.exists(pool_file):
-            sys.exit(f"rank_pool: {pool_file} is missing")
-        candidates = first_per_tool(grasps_with_verdicts(pool_file))
+            sys.exit(f"{os.path.basename(sys.argv[0])}: {pool_file} is missing")
+        plans.append(((int(m.group(1)), int(m.group(3))), grasps_with_verdicts(plan_file),
+                      first_per_tool(grasps_with_verdicts(pool_file))))
+    return plans
+
+
+def chosen(shipped, candidates, key):
+    """The 10 grasps a ranking `key` returns (the shipped plan when the pool holds fewer)."""
+    return sorted(candidates, key=key)[:MAX_GRASPS] if len(candidates) >= MAX_GRASPS else shipped
+
+
+def tally(runs, n_parts):
+    """Passing, total and runs holding the target (>= 90 % of n_parts with >= 10 grasps and >= 90 %
+    passing) over runs {run: [parts with >= 10, passing, total]}."""
+    ok = sum(r[1] for r in runs.values())
+    total = sum(r[2] for r in runs.values())
+    held = sum(r[0] >= 0.9 * n_parts and r[1] >= 0.9 * r[2] for r in runs.values())
+    return ok, total, held
+
+
+def main(out_dir):
+    runs = collections.defaultdict(lambda: collections.defaultdict(lambda: [0, 0, 0]))
+    mismatches = 0
+    plans = part_plans(out_dir)
+    for run, shipped, candidates in plans:
         lists = {"shipped": shipped}
         for name, key in RANKINGS.items():
-            lists[name] = sorted(candidates, key=key)[:MAX_GRASPS] if len(candidates) >= MAX_GRASPS else shipped
+            lists[name] = chosen(shipped, candidates, key)
         if [g["ok"] for g in lists["shipped order"]] != [g["ok"] for g in shipped]:
             mismatches += 1
         for name, grasps in lists.items():
@@ -100,14 +123,12 @@ def main(out_dir):
             parts, ok, total = runs[n][run]
             cells.append(f"{parts:3d} {ok:4d}/{total:<4d} {100 * ok / max(total, 1):5.1f} %")
         print(f"{run[0]:5d} {run[1]:4d}  " + "  ".join(f"{c:>22}" for c in cells))
-    n_parts = len(plan_files) // max(len(runs["shipped"]), 1)
+    n_parts = len(plans) // max(len(runs["shipped"]), 1)
     for n in names:
-        ok = sum(r[1] for r in runs[n].values())
-        total = sum(r[2] for r in runs[n].values())
-        held = sum(r[0] >= 0.9 * n_parts and r[1] >= 0.9 * r[2] for r in runs[n].values())
+        ok, total, held = tally(runs[n], n_parts)
         print(f"{n:>14}: {ok} / {total} passing ({100 * ok / max(total, 1):.2f} %), "
               f"target on {held} of {len(runs[n])} runs")
-    print(f"part plans whose merged pool differs from the shipped plan: {mismatches} of {len(plan_files)}")
+    print(f"part plans whose merged pool differs from the shipped plan: {mismatches} of {len(plans)}")
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ PACKAGES=(
   prometheus-cpp-dev
   # tests and benchmarks (python3: bench/single_object_eval.sh, bench/drop_grid.sh,
   # bench/clutter_eval.sh and bench/candidate_pool.sh read the tools' JSON lines with it, and
-  # bench/rank_pool.py is Python, standard library only)
+  # bench/rank_pool.py and bench/learned_rank.py are Python, standard library only)
   libgtest-dev libgmock-dev googletest libbenchmark-dev python3
 )
 
