@@ -15,6 +15,7 @@ fitgrasp_add_library(fitgrasp_planning
     mesh_volume.cc
     pad_alignment.cc
     planning_scene.cc
+    round_seating.cc
     side_completion.cc
     surface_under_pads.cc
     tool_set_planner.cc

@@ -96,6 +96,23 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
   if (fit.ok() && fit->ok() && o.align_pads) {
     fit = AlignPadsToFaces(gripper, scene.pyramid(), *fit, o.isf, o.pad_alignment);
   }
+  if (fit.ok() && fit->ok() && o.seat_on_round_section) {
+    // Lowered no closer to the floor than LiftClearOfFloor keeps the fingertips.
+    double max_descent = kNoDescentLimit;
+    if (o.max_floor_lift > 0.0 && scene.support_plane()) {
+      const double clearance =
+          std::max(o.floor_clearance, o.floor_clearance_sigmas * scene.floor_noise());
+      const double rise = -fit->X_CG.linear().col(2).dot(scene.support_plane()->normal);
+      if (rise > 0.2) {
+        max_descent = std::max(
+            0.0, (LowestFingertipHeight(gripper, scene, fit->X_CG, fit->width) - clearance) / rise);
+      }
+    }
+    if (std::optional<IsfResult> seated = SeatOnRoundSection(
+            gripper, FingerExtentOf(collision), scene, *fit, o.isf, o.round_seating, max_descent)) {
+      fit = *std::move(seated);
+    }
+  }
   if (fit.ok() && fit->ok() && o.seat_fingers) {
     FingerSeatingOptions seating;
     seating.noise = scene.floor_noise();
@@ -519,6 +536,7 @@ absl::Status Validate(const PlannerOptions& o) {
     return absl::InvalidArgumentError(absl::StrCat("collision.approach_margin must be >= 0 m, got ",
                                                    o.collision.approach_margin));
   if (absl::Status s = Validate(o.hidden_half); !s.ok()) return s;
+  if (absl::Status s = Validate(o.round_seating); !s.ok()) return s;
   if (o.batch_size < 1 || o.batch_size > 256) {
     return absl::InvalidArgumentError(
         absl::StrCat("batch_size must be in [1, 256], got ", o.batch_size));

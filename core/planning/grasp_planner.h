@@ -24,6 +24,7 @@
 #include "core/planning/hidden_half.h"
 #include "core/planning/pad_alignment.h"
 #include "core/planning/planning_scene.h"
+#include "core/planning/round_seating.h"
 
 namespace fitgrasp {
 
@@ -90,6 +91,11 @@ struct PlannerOptions {
   /// grasps passed over plan seeds 1-3 without it, 29 of 30 with it). BM_PlanSingleObject
   /// takes 19.2-20.5 ms without it, 21.2-22.3 ms with it (medians, two runs).
   bool seat_fingers = false;
+  /// Seat an external grip on the round section the points between its fingers fit, centred on
+  /// it (SeatOnRoundSection), before SeatFingers, which then seats only the fits without one.
+  /// Off by default.
+  bool seat_on_round_section = false;
+  RoundSeatingOptions round_seating = {};
   /// Turn flat pads parallel to the least-squares planes of the faces under them after fitting,
   /// before seating (AlignPadsToFaces; grippers without flat pads are left as they are). Off by
   /// default; grippers/flat_pad, thin_pad and plate turn it on (their parts on the 40

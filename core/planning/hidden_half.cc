@@ -107,44 +107,66 @@ std::optional<RoundSection> FitRoundSection(const Eigen::Matrix3Xd& points_G) {
   return section;
 }
 
-CollisionVerdict CheckHiddenHalf(const GripperCollisionVolume& gripper, const PlanningScene& scene,
-                                 const Eigen::Isometry3d& X_CG, double width,
-                                 const HiddenHalfOptions& options) {
-  if (!options.enabled || gripper.gripper().grip() == GripKind::kInternal) return {};
-  // The fingers' extent along x_G and their tips' depth.
-  double half_length = 0.0;
-  double tip_z = -std::numeric_limits<double>::infinity();
+FingerExtent FingerExtentOf(const GripperCollisionVolume& gripper) {
+  FingerExtent extent;
+  extent.tip_z = -std::numeric_limits<double>::infinity();
   for (const GripperCollisionVolume::Part& part : gripper.parts()) {
     if (part.finger < 0) continue;
     const AlignedBox& b = part.volume.bounds();
-    half_length = std::max({half_length, std::abs(b.min.x()), std::abs(b.max.x())});
-    tip_z = std::max(tip_z, b.max.z());
+    extent.half_length = std::max({extent.half_length, std::abs(b.min.x()), std::abs(b.max.x())});
+    extent.tip_z = std::max(extent.tip_z, b.max.z());
   }
-  if (half_length <= 0.0) return {};
+  return extent;
+}
+
+std::optional<SectionBetweenFingers> FindSectionBetweenFingers(const PlanningScene& scene,
+                                                               const FingerExtent& extent,
+                                                               const Eigen::Isometry3d& X_CG,
+                                                               double width,
+                                                               const HiddenHalfOptions& options) {
+  if (extent.half_length <= 0.0) return std::nullopt;
   const double half_width = 0.5 * width + options.side_margin;
   const SceneLevel& level = scene.pyramid().level(0);
   const Eigen::Isometry3d X_GC = X_CG.inverse();
-  const double reach = std::sqrt(half_length * half_length + half_width * half_width +
-                                 std::pow(std::max(tip_z, width), 2));
+  const double reach = std::sqrt(extent.half_length * extent.half_length + half_width * half_width +
+                                 std::pow(std::max(extent.tip_z, width), 2));
   std::vector<Eigen::Vector3d> picked;
   for (const Neighbor& n : level.index.WithinRadius(X_CG.translation(), reach, false)) {
     if (scene.IsVirtualSurfacePoint(n.index)) continue;  // Side completion's walls are guesses.
     const Eigen::Vector3d p = X_GC * level.points.col(n.index);
-    if (std::abs(p.x()) > half_length || std::abs(p.y()) > half_width || p.z() > tip_z) continue;
+    if (std::abs(p.x()) > extent.half_length || std::abs(p.y()) > half_width ||
+        p.z() > extent.tip_z) {
+      continue;
+    }
     picked.push_back(p);
   }
-  if (static_cast<int>(picked.size()) < options.min_points) return {};
-  Eigen::Matrix3Xd points_G(3, static_cast<Eigen::Index>(picked.size()));
-  for (size_t k = 0; k < picked.size(); ++k) points_G.col(static_cast<Eigen::Index>(k)) = picked[k];
-  const std::optional<RoundSection> section = FitRoundSection(points_G);
+  if (static_cast<int>(picked.size()) < options.min_points) return std::nullopt;
+  SectionBetweenFingers out;
+  out.points_G.resize(3, static_cast<Eigen::Index>(picked.size()));
+  for (size_t k = 0; k < picked.size(); ++k) {
+    out.points_G.col(static_cast<Eigen::Index>(k)) = picked[k];
+  }
+  const std::optional<RoundSection> section = FitRoundSection(out.points_G);
   if (!section || section->points < options.min_points || section->rms > options.max_rms ||
       section->radius < options.min_radius_to_width * width ||
       section->radius > options.max_radius_to_width * width || section->arc < options.min_arc ||
       std::abs(section->centre_yz.x()) > options.max_centre_offset * width) {
-    return {};
+    return std::nullopt;
   }
+  out.section = *section;
+  return out;
+}
+
+CollisionVerdict CheckHiddenHalf(const GripperCollisionVolume& gripper, const PlanningScene& scene,
+                                 const Eigen::Isometry3d& X_CG, double width,
+                                 const HiddenHalfOptions& options) {
+  if (!options.enabled || gripper.gripper().grip() == GripKind::kInternal) return {};
+  const std::optional<SectionBetweenFingers> found =
+      FindSectionBetweenFingers(scene, FingerExtentOf(gripper), X_CG, width, options);
+  if (!found) return {};
+  const Eigen::Matrix3Xd& points_G = found->points_G;
   // The points above the axis (toward the palm), mirrored below it; none under the floor.
-  const double axis_z = section->centre_yz.y();
+  const double axis_z = found->section.centre_yz.y();
   const std::optional<PlaneFit>& floor = scene.support_plane();
   Eigen::Matrix3Xd mirrored(3, points_G.cols());
   Eigen::Index m = 0;

@@ -62,6 +62,29 @@ struct RoundSection {
 /// the y-z coordinates of `points_G`. nullopt with fewer than 3 points or a degenerate fit.
 std::optional<RoundSection> FitRoundSection(const Eigen::Matrix3Xd& points_G);
 
+/// The fingers' extent in G: half their length along x_G, and their tips' largest z.
+struct FingerExtent {
+  double half_length = 0.0;
+  double tip_z = 0.0;
+};
+FingerExtent FingerExtentOf(const GripperCollisionVolume& gripper);
+
+/// The measured points between the fingers of a grasp at X_CG and `width` (within the fingers'
+/// extent along x_G and above their tips, at most side_margin outside the jaw; side completion's
+/// walls left out), in G, and the round section they fit.
+struct SectionBetweenFingers {
+  Eigen::Matrix3Xd points_G;
+  RoundSection section;
+};
+
+/// The section when it meets `options`' criteria (min_points, max_rms, the radius to width,
+/// min_arc, max_centre_offset; `enabled` is not looked at), else nullopt.
+std::optional<SectionBetweenFingers> FindSectionBetweenFingers(const PlanningScene& scene,
+                                                               const FingerExtent& extent,
+                                                               const Eigen::Isometry3d& X_CG,
+                                                               double width,
+                                                               const HiddenHalfOptions& options);
+
 /// Past the paper: the cameras see only the top of a part, and a round part's lower half, where
 /// the fingertips close, holds no point; a groove fitted on a collared coupling's waist closes
 /// its tips into the collars below their widest line (up to 1.2 mm on ground truth) and the

@@ -41,3 +41,5 @@ collision:
 planner:                    # what this fingertip design assumes; `fitgrasp plan --set` wins
   align_to_shaft_axis: 1    # turn fits onto the shaft's axis as the cloud shows it: 20 mm shaft 22 -> 30 of 30 passing (docs/planner.md)
   seat_fingers: 1           # stop each groove where it touches: hex bar 20 -> 29 of 30 passing over plan seeds 1-3 (docs/planner.md)
+  seat_on_round_section: 1 # centre the grooves on the circle the points between them fit, and close them onto it: its own eight parts,
+                            # scene seeds 11/14/15/17/20/22 x plan seeds 1-2, 828 of 925 -> 843 of 931 passing (docs/planner.md)

@@ -45,5 +45,7 @@ planner:                    # what this fingertip design assumes; `fitgrasp plan
                             # (dowel pin: 91 of 200 fits refused, fingers on the approach -> 10 grasps in 4 runs)
   seat_fingers: 1           # stop each groove where it touches, as grippers/default: the hidden underside let fits
                             # sink 1.2-1.7 mm into the pin (seeds 1-3 x scene seeds 11-13: 198 -> 211 of 235 passing)
+  seat_on_round_section: 1 # centre the grooves on the pin's circle and close them onto it, as grippers/default: its four parts,
+                            # scene seeds 11/14/15/17/20/22 x plan seeds 1-2, 367 of 468 -> 405 of 470 passing (docs/planner.md)
   free_translation_slide_step: 0.0052  # slide members just over dedup's 5 mm: 31 mm of a 45 mm dowel gives 7 places
                                        # (dowel 19 -> 23 grasps, clevis 27 -> 29 of 30 passing, seeds 1-3)

@@ -1,6 +1,7 @@
 fitgrasp_add_test(grasp_planner_test DEPS fitgrasp_testing_planning)
 fitgrasp_add_test(grasp_collision_checker_test DEPS fitgrasp_testing_planning)
 fitgrasp_add_test(hidden_half_test DEPS fitgrasp_testing_planning)
+fitgrasp_add_test(round_seating_test DEPS fitgrasp_testing_planning)
 fitgrasp_add_test(planner_overrides_test DEPS fitgrasp_planning)
 fitgrasp_add_test(side_completion_test DEPS fitgrasp_planning)
 fitgrasp_add_test(baseline_explorer_test DEPS fitgrasp_planning)

@@ -19,6 +19,9 @@ TEST(PlannerOverridesTest, SetsTheNamedFieldsIncludingNestedOnes) {
   ASSERT_TRUE(ApplyPlannerOverride("side_completion_longest_edge_radius=0.03", &options).ok());
   ASSERT_TRUE(ApplyPlannerOverride("side_completion_long_edge_radius=0.012", &options).ok());
   ASSERT_TRUE(ApplyPlannerOverride("side_completion_max_line_rms=0.0005", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("seat_on_round_section=1", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("round_seating_clearance=0.0002", &options).ok());
+  ASSERT_TRUE(ApplyPlannerOverride("round_seating_max_rms=0.001", &options).ok());
 
   EXPECT_EQ(options.max_grasps, 25);
   EXPECT_EQ(options.explorer.clusters, 9);
@@ -28,6 +31,9 @@ TEST(PlannerOverridesTest, SetsTheNamedFieldsIncludingNestedOnes) {
   EXPECT_DOUBLE_EQ(options.scene.side_completion.longest_edge_fit_radius, 0.03);
   EXPECT_DOUBLE_EQ(options.scene.side_completion.long_edge_fit_radius, 0.012);
   EXPECT_DOUBLE_EQ(options.scene.side_completion.max_line_rms, 0.0005);
+  EXPECT_TRUE(options.seat_on_round_section);
+  EXPECT_DOUBLE_EQ(options.round_seating.clearance, 0.0002);
+  EXPECT_DOUBLE_EQ(options.round_seating.section.max_rms, 0.001);
 }
 
 TEST(PlannerOverridesTest, GripperDefaultsApplyInOrderAndNameTheFileOnError) {
