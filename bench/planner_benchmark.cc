@@ -167,8 +167,9 @@ void BM_PlanSingleObject(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanSingleObject)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The same without finger seating (PlannerOptions::seat_fingers, which the default gripper's
-// YAML turns on), to read seating's cost as a ratio measured in the same run.
+// The same without finger seating (PlannerOptions::seat_fingers and seat_on_round_section,
+// which the default gripper's YAML turns on), to read seating's cost as a ratio measured in the
+// same run.
 void BM_PlanSingleObjectUnseated(benchmark::State& state) {
   const absl::StatusOr<BenchScene>& scene = SingleObjectScene();
   if (!scene.ok()) {
@@ -178,6 +179,7 @@ void BM_PlanSingleObjectUnseated(benchmark::State& state) {
   state.SetLabel(kSingleObjectPart);
   BenchScene unseated = *scene;
   unseated.request.options.seat_fingers = false;
+  unseated.request.options.seat_on_round_section = false;
   PlanLoop(state, unseated);
 }
 BENCHMARK(BM_PlanSingleObjectUnseated)->Unit(benchmark::kMillisecond)->UseRealTime();

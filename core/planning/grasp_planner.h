@@ -91,9 +91,11 @@ struct PlannerOptions {
   /// grasps passed over plan seeds 1-3 without it, 29 of 30 with it). BM_PlanSingleObject
   /// takes 19.2-20.5 ms without it, 21.2-22.3 ms with it (medians, two runs).
   bool seat_fingers = false;
-  /// Seat an external grip on the round section the points between its fingers fit, centred on
-  /// it (SeatOnRoundSection), before SeatFingers, which then seats only the fits without one.
-  /// Off by default.
+  /// Seat an external grip centred on the round section the points between its fingers fit
+  /// (SeatOnRoundSection), no lower than the floor clearance allows, before SeatFingers. Off by
+  /// default; grippers/default and pin turn it on: their twelve parts with their own grippers,
+  /// scene seeds 11 / 14 / 15 / 17 x plan seeds 1-3, 1238 -> 1270 of 1407 grasps passing
+  /// (docs/planner.md, fortieth entry).
   bool seat_on_round_section = false;
   RoundSeatingOptions round_seating = {};
   /// Turn flat pads parallel to the least-squares planes of the faces under them after fitting,

@@ -19,8 +19,9 @@ struct RoundSeatingOptions {
   /// points of the simulated pipe coupling fit their circle at 0.62-0.86 mm RMS.
   HiddenHalfOptions section = {.max_rms = 0.0012};
   /// Each face stops this far off the circle, metres: the circle's radius, fitted to noisy
-  /// points over about half a turn, is off by a few tenths of a millimetre either way, and a jaw
-  /// planned a little wide still closes onto the part where one planned narrow sinks in.
+  /// points over about half a turn, is off by tenths of a millimetre (11.7-12.7 mm on the pipe
+  /// coupling's 12 and 13 mm sections), and a jaw planned a little wide still closes onto the
+  /// part where one planned narrow sinks in.
   double clearance = 0.0003;
   /// Seated only where the faces first touch the circle within this of the grooves' deepest
   /// line (across the approach), metres: a part larger than the groove meets only its lips.
@@ -32,22 +33,23 @@ struct RoundSeatingOptions {
 /// kInvalidArgument naming the bad field.
 absl::Status Validate(const RoundSeatingOptions& options);
 
+/// SeatOnRoundSection's max_descent when nothing limits it, metres.
 inline constexpr double kNoDescentLimit = 1e9;
 
 /// Past the paper: a groove fitted to the top of a round part the cameras see from above
 /// stands where the visible points pull it, and seating it on those points (SeatFingers) has to
-/// allow for their noise, which along the approach is the sensor's full depth noise (σ 0.9 mm
-/// on the simulated stereo pair): a 10 mm-radius groove on the pipe coupling's 24 mm waist
-/// closed at 24.0-25.2 mm, 1.3-1.5 mm above its axis, and its rims sank 1.0-1.7 mm into it.
-/// Hundreds of points fit the section's circle far better than any one of them lies. Where
-/// they fit one (FindSectionBetweenFingers), the grasp is moved across the jaw and along the
-/// approach so that the grooves' deepest line lies level with the circle's centre, midway, and
-/// the jaw is set to the width at which the contact faces just touch the circle: the rims of a
-/// groove tighter than the part, the bottoms of a wider one. Re-scored there (MovedFitOrKept).
-/// The grasp moves down the approach (+z_G) by at most `max_descent` metres (the planner passes
-/// what keeps the fingertips clear of the floor: a pin's tips end 2.5 mm above it under a 12 mm
-/// pin) and is seated on the circle where it stands. nullopt, and `fit` stays as it is, for an
-/// internal grip, without a section, or when the move
+/// allow for their noise, which along the approach is the sensor's full depth noise (σ 0.92 mm
+/// on the simulated stereo pair): grooves on the M12 bolts' 12 mm shanks closed at 13.1-13.9 mm
+/// and rode their rims without force closure. Hundreds of points fit the section's circle far
+/// better than any one of them lies. Where they fit one (FindSectionBetweenFingers), the grasp
+/// is moved midway across the jaw and along the approach until the grooves' deepest line is
+/// level with the circle's centre, but down the approach (+z_G) by at most `max_descent` metres
+/// (the planner passes what keeps the fingertips clear of the floor: a pin's tips end 2.5 mm
+/// above it under a 12 mm pin), and the jaw is set to the width at which the contact faces stand
+/// options.clearance off the circle. Re-scored there (MovedFitOrKept). nullopt, and `fit` stays
+/// as it is, for an internal grip, without a section, when the faces would first touch the
+/// circle farther than options.max_touch_height from the deepest line (a part larger than the
+/// groove meets its lips only: the 26 mm pipe coupling in the 20 mm grooves), or when the move
 /// or the change of width exceeds options.max_move.
 std::optional<IsfResult> SeatOnRoundSection(const GripperModel& gripper, const FingerExtent& extent,
                                             const PlanningScene& scene, const IsfResult& fit,
