@@ -60,19 +60,27 @@ double LowestFingertipHeight(const GripperModel& gripper, const PlanningScene& s
   return lowest;
 }
 
+// How far `fit` may move down its approach (+z_G, metres) before its fingertips come closer to
+// the floor than the planner keeps them (negative: they already are); nullopt when the approach
+// drops less than 0.2 m a metre toward the floor. Needs scene.support_plane().
+std::optional<double> TravelToFloorClearance(const GripperModel& gripper,
+                                             const PlanningScene& scene, const IsfResult& fit,
+                                             const PlannerOptions& o) {
+  const double clearance =
+      std::max(o.floor_clearance, o.floor_clearance_sigmas * scene.floor_noise());
+  const Eigen::Vector3d& up = scene.support_plane()->normal;  // Toward the sensor.
+  const double rise = -fit.X_CG.linear().col(2).dot(up);      // Height per metre along −z_G.
+  if (rise < 0.2) return std::nullopt;
+  return (LowestFingertipHeight(gripper, scene, fit.X_CG, fit.width) - clearance) / rise;
+}
+
 // Backs a fit off along its approach until the fingertips clear the floor, and re-scores it.
 absl::StatusOr<IsfResult> LiftClearOfFloor(const GripperModel& gripper, const PlanningScene& scene,
                                            const IsfResult& fit, const PlannerOptions& o) {
-  const double clearance =
-      std::max(o.floor_clearance, o.floor_clearance_sigmas * scene.floor_noise());
-  const double deficit = clearance - LowestFingertipHeight(gripper, scene, fit.X_CG, fit.width);
-  if (deficit <= 0.0) return fit;
-  const Eigen::Vector3d& up = scene.support_plane()->normal;  // Toward the sensor.
-  const Eigen::Vector3d z = fit.X_CG.linear().col(2);
-  const double rise = -z.dot(up);  // Height gained per metre backed off along −z_G.
-  if (rise < 0.2 || deficit / rise > o.max_floor_lift) return fit;
+  const std::optional<double> travel = TravelToFloorClearance(gripper, scene, fit, o);
+  if (!travel || *travel >= 0.0 || -*travel > o.max_floor_lift) return fit;
   Eigen::Isometry3d lifted = fit.X_CG;
-  lifted.translation() -= (deficit / rise) * z;
+  lifted.translation() += *travel * fit.X_CG.linear().col(2);
   IsfResult scored = RescoreMovedFit(gripper, scene.pyramid(), fit, lifted, fit.width, o.isf);
   return scored.ok() ? scored : fit;
 }
@@ -100,12 +108,8 @@ SeedEvaluation Check(const GripperModel& gripper, const GripperCollisionVolume& 
     // Lowered no closer to the floor than LiftClearOfFloor keeps the fingertips.
     double max_descent = kNoDescentLimit;
     if (o.max_floor_lift > 0.0 && scene.support_plane()) {
-      const double clearance =
-          std::max(o.floor_clearance, o.floor_clearance_sigmas * scene.floor_noise());
-      const double rise = -fit->X_CG.linear().col(2).dot(scene.support_plane()->normal);
-      if (rise > 0.2) {
-        max_descent = std::max(
-            0.0, (LowestFingertipHeight(gripper, scene, fit->X_CG, fit->width) - clearance) / rise);
+      if (const std::optional<double> travel = TravelToFloorClearance(gripper, scene, *fit, o)) {
+        max_descent = std::max(0.0, *travel);
       }
     }
     if (std::optional<IsfResult> seated = SeatOnRoundSection(
